@@ -1,0 +1,80 @@
+#version 450
+// Algorithm 1, steps 2 and 3: the angular acceleration at the new positions (all pairs),
+// then the damped, clamped velocity update.
+#extension GL_GOOGLE_include_directive : require
+#include "sim_common.glsl"
+
+layout(constant_id = 1) const uint LAW = 0u;      // 0 inverse square, 1 cosine (hemisphere), 2 cosine (all)
+layout(constant_id = 2) const uint TARGETS = 4u;  // particles per invocation: they share each x_j load
+const uint MAX_TARGETS = 8u;
+const uint BLOCK = 32u;  // j terms summed per partial sum, before the compensated outer sum
+
+// Weight over |x_j x x_i| for one pair; 0 where the cross product vanishes (self,
+// coincident, antipodal: no defined axis).
+float weight_over_sin(vec3 xi, vec3 xj, vec3 c) {
+  float s2 = dot(c, c);
+  float cosv = dot(xi, xj);
+  float inv_s = inversesqrt(s2);
+  float w;
+  if (LAW == 0u) {
+    float theta = atan(s2 * inv_s, cosv);  // atan2 keeps precision for close pairs; acos does not
+    w = 1.0 / (theta * theta);
+  } else if (LAW == 1u) {
+    w = max(cosv, 0.0);
+  } else {
+    w = cosv;
+  }
+  return s2 > 0.0 ? w * inv_s : 0.0;
+}
+
+void main() {
+  if (converged()) return;
+  uint first = gl_GlobalInvocationID.x * TARGETS;
+  if (first >= pc.n) return;
+
+  vec3 xi[MAX_TARGETS];
+  precise vec3 total[MAX_TARGETS];
+  precise vec3 comp[MAX_TARGETS];
+  for (uint t = 0u; t < TARGETS; ++t) {
+    xi[t] = pos[min(first + t, pc.n - 1u)].xyz;
+    total[t] = vec3(0.0);
+    comp[t] = vec3(0.0);
+  }
+
+  for (uint j0 = 0u; j0 < pc.n; j0 += BLOCK) {
+    vec3 part[MAX_TARGETS];
+    for (uint t = 0u; t < TARGETS; ++t) part[t] = vec3(0.0);
+    uint j1 = min(j0 + BLOCK, pc.n);
+    for (uint j = j0; j < j1; ++j) {
+      vec3 xj = pos[j].xyz;
+      for (uint t = 0u; t < TARGETS; ++t) {
+        vec3 c = cross(xj, xi[t]);
+        part[t] += c * weight_over_sin(xi[t], xj, c);
+      }
+    }
+    // Kahan: the outer sum over blocks keeps float32 accuracy at large N.
+    for (uint t = 0u; t < TARGETS; ++t) {
+      precise vec3 y = part[t] - comp[t];
+      precise vec3 s = total[t] + y;
+      comp[t] = (s - total[t]) - y;
+      total[t] = s;
+    }
+  }
+
+  for (uint t = 0u; t < TARGETS; ++t) {
+    uint i = first + t;
+    if (i >= pc.n) break;
+    vec3 a_new = pc.qs2 * total[t];
+    if (pc.mode == MODE_INITIAL) {
+      acc[i] = vec4(a_new, 0.0);
+      vel[i] = vec4(0.0);
+      continue;
+    }
+    vec3 w = pc.damping * vel[i].xyz + (0.5 * pc.dt) * (acc[i].xyz + a_new);
+    float len = length(w);
+    float wmax = pc.max_step / pc.dt;
+    if (len > wmax) w *= wmax / len;
+    vel[i] = vec4(w, 0.0);
+    acc[i] = vec4(a_new, 0.0);
+  }
+}

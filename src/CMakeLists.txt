@@ -1,0 +1,23 @@
+# Libraries, one per part of the architecture. Only device/ and simulation/ know Vulkan.
+add_library(sbn_util STATIC util/atomic_file.cpp)
+target_include_directories(sbn_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_library(sbn_sets STATIC sets/basic_sets.cpp sets/point_file.cpp)
+target_link_libraries(sbn_sets PUBLIC sbn_util glm::glm)
+
+add_library(sbn_metrics STATIC metrics/energy.cpp)
+target_link_libraries(sbn_metrics PUBLIC sbn_sets PRIVATE OpenMP::OpenMP_CXX)
+
+add_library(sbn_device STATIC device/vk_check.cpp device/instance.cpp device/device.cpp
+            device/buffer.cpp device/compute_pipeline.cpp device/commands.cpp device/timestamps.cpp)
+target_include_directories(sbn_device PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sbn_device PUBLIC Vulkan::Vulkan)
+
+add_library(sbn_simulation STATIC simulation/params.cpp simulation/cpu_twin.cpp simulation/gpu_simulation.cpp)
+target_link_libraries(sbn_simulation PUBLIC sbn_device sbn_sets PRIVATE sbn_shaders OpenMP::OpenMP_CXX)
+
+add_library(sbn_cli STATIC cli/args.cpp cli/device_options.cpp)
+target_link_libraries(sbn_cli PUBLIC sbn_device)
+
+add_executable(sbn-gen cli/sbn_gen.cpp)
+target_link_libraries(sbn-gen PRIVATE sbn_cli sbn_simulation sbn_metrics)

@@ -1,0 +1,35 @@
+#pragma once
+// Minimal command-line parsing shared by the tools: "--name value" options and "--flag"
+// switches, declared up front so unknown flags and missing values are errors.
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sbn {
+
+// A usage error: tools print "tool: message" and exit with code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Args {
+ public:
+  // options: names that take a value; flags: names that don't (both without "--").
+  Args(int argc, char** argv, const std::set<std::string>& options, const std::set<std::string>& flags);
+  bool has(const std::string& name) const { return values_.count(name) || flags_.count(name); }
+  std::string get(const std::string& name, const std::string& fallback) const;
+  // Number parsers that reject trailing junk and out-of-range values, naming the option.
+  double number(const std::string& name, double fallback, double min, double max) const;
+  uint64_t integer(const std::string& name, uint64_t fallback, uint64_t min, uint64_t max) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  std::map<std::string, std::string> values_;
+  std::set<std::string> flags_;
+  std::vector<std::string> positional_;
+};
+
+}  // namespace sbn

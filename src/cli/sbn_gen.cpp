@@ -1,0 +1,130 @@
+// sbn-gen: generates one point set on the unit sphere and writes it as "x y z" lines.
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "cli/args.h"
+#include "cli/device_options.h"
+#include "metrics/energy.h"
+#include "sets/basic_sets.h"
+#include "sets/point_file.h"
+#include "simulation/cpu_twin.h"
+#include "simulation/gpu_simulation.h"
+
+namespace {
+
+const char* kHelp =
+    "usage: sbn-gen --method sbn|fibonacci|random --n N --out FILE [options]\n"
+    "\n"
+    "Writes N unit vectors, one 'x y z' line each (9 significant digits), and prints a\n"
+    "one-line summary. FILE '-' writes to stdout (the summary then goes to stderr).\n"
+    "\n"
+    "  --method M           sbn (particle simulation, default), fibonacci, random\n"
+    "  --n N                number of points, 2..1048576\n"
+    "  --law L              inverse-square (default), cosine, cosine-all\n"
+    "  --qs Q               charge (default: depends on N and the law, see docs/simulation.md)\n"
+    "  --dt T               time step (default 1e-3)\n"
+    "  --max-step D         max angular displacement per iteration, rad (default 1.6e-3)\n"
+    "  --damping S          velocity kept per iteration (default 0.95)\n"
+    "  --iterations K       iteration limit (default 4000)\n"
+    "  --tolerance TOL      stop once no point moves more than TOL rad in an iteration\n"
+    "                       (default 1e-6; 0 runs all K iterations)\n"
+    "  --init I             random (default), fibonacci, or a point file\n"
+    "  --seed S             seed of the random start / random method (default 1)\n"
+    "  --engine E           gpu (Vulkan, default) or cpu (the double-precision twin)\n";
+
+int gen(int argc, char** argv) {
+  using namespace sbn;
+  std::set<std::string> options = {"method", "n",    "law",  "qs",   "dt",     "max-step", "damping",
+                                   "iterations", "tolerance", "init", "seed", "out", "engine"};
+  std::set<std::string> flags = {"help"};
+  add_device_options(options, flags);
+  Args args(argc, argv, options, flags);
+  if (args.has("help")) {
+    std::printf("%s%s", kHelp, kDeviceHelp);
+    return 0;
+  }
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  if (args.has("list-devices")) {
+    Instance instance(false);
+    std::printf("%s", describe_devices(instance).c_str());
+    return 0;
+  }
+
+  std::string method = args.get("method", "sbn");
+  if (method != "sbn" && method != "fibonacci" && method != "random")
+    throw UsageError("unknown --method '" + method + "' (expected sbn, fibonacci or random)");
+  if (!args.has("n")) throw UsageError("--n is required");
+  uint32_t n = uint32_t(args.integer("n", 0, 2, 1u << 20));
+  if (!args.has("out")) throw UsageError("--out is required");
+  std::string out = args.get("out", "");
+  uint64_t seed = args.integer("seed", 1, 0, UINT64_MAX);
+
+  SimParams p;
+  p.law = parse_law(args.get("law", "inverse-square"));
+  p.qs = args.number("qs", 0.0, 0.0, 1e12);
+  p.dt = args.number("dt", p.dt, 1e-12, 1e6);
+  p.max_step = args.number("max-step", p.max_step, 1e-12, 0.25);
+  p.damping = args.number("damping", p.damping, 0.0, 1.0);
+  p.max_iterations = uint32_t(args.integer("iterations", 4000, 0, 100000000));
+  p.tolerance = args.number("tolerance", 1e-6, 0.0, 1.0);
+  std::string engine = args.get("engine", "gpu");
+  if (engine != "gpu" && engine != "cpu") throw UsageError("unknown --engine '" + engine + "' (gpu or cpu)");
+  if (args.has("qs") && !(p.qs > 0.0)) throw UsageError("--qs must be > 0");
+  validate(p, n);
+
+  auto t0 = std::chrono::steady_clock::now();
+  Points points;
+  std::string summary;
+  char buf[512];
+  if (method == "fibonacci" || method == "random") {
+    points = method == "fibonacci" ? fibonacci_points(n) : random_points(n, seed);
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::snprintf(buf, sizeof buf, "method=%s N=%u energy=%.6e wall=%.3fs", method.c_str(), n, energy(points), secs);
+    summary = buf;
+  } else {
+    std::string init = args.get("init", "random");
+    Points start = init == "random" ? random_points(n, seed) : init == "fibonacci" ? fibonacci_points(n)
+                                                                                     : read_point_file(init);
+    if (start.size() != n)
+      throw UsageError("--init file '" + init + "' holds " + std::to_string(start.size()) + " points, --n is " +
+                       std::to_string(n));
+    RunResult r;
+    std::string device_name;
+    double qs;
+    if (engine == "gpu") {
+      DeviceSession s = open_device(args);
+      GpuSimulation sim(*s.device, p, start);
+      r = sim.run(p.max_iterations);
+      points = sim.positions();
+      device_name = s.device->name();
+      qs = sim.qs();
+    } else {
+      CpuSimulation sim(p, start);
+      r = sim.run(p.max_iterations);
+      points = sim.positions();
+      device_name = "cpu-twin (double)";
+      qs = p.qs > 0 ? p.qs : default_qs(n, p.law);
+    }
+    double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::snprintf(buf, sizeof buf,
+                  "method=sbn N=%u law=%s qs=%g dt=%g iterations=%u stop=%s last_step=%.3e energy=%.6e "
+                  "wall=%.3fs device_time=%.3fs device=\"%s\"",
+                  n, std::string(law_name(p.law)).c_str(), qs, p.dt, r.iterations,
+                  std::string(stop_reason_name(r.reason)).c_str(), r.last_max_step, energy(points), secs,
+                  r.device_seconds, device_name.c_str());
+    summary = buf;
+  }
+  if (out == "-") {
+    for (const auto& q : points) std::printf("%.9g %.9g %.9g\n", float(q.x), float(q.y), float(q.z));
+    std::fprintf(stderr, "%s\n", summary.c_str());
+  } else {
+    write_point_file(out, points);
+    std::printf("%s\n", summary.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return sbn::run_tool("sbn-gen", gen, argc, argv); }

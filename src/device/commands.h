@@ -1,0 +1,34 @@
+#pragma once
+// One primary command buffer and the fence that waits for it.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+
+#include "device/compute_pipeline.h"
+#include "device/device.h"
+
+namespace sbn {
+
+class Commands {
+ public:
+  explicit Commands(const Device& device);
+  ~Commands();
+  Commands(const Commands&) = delete;
+  Commands& operator=(const Commands&) = delete;
+
+  VkCommandBuffer begin();
+  void dispatch(const ComputePipeline& pipeline, uint32_t groups, const void* push_constants);
+  // Makes all earlier shader and transfer writes visible to later shader reads/writes.
+  void barrier();
+  // Fills `bytes` bytes from `offset` with the 32-bit word `value`.
+  void fill(const Buffer& buffer, VkDeviceSize offset, VkDeviceSize bytes, uint32_t value);
+  void submit_and_wait();
+  VkCommandBuffer handle() const { return cmd_; }
+
+ private:
+  const Device& device_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+};
+
+}  // namespace sbn

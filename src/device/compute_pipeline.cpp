@@ -1,0 +1,89 @@
+#include "device/compute_pipeline.h"
+
+#include <stdexcept>
+
+#include "device/vk_check.h"
+
+namespace sbn {
+
+ComputePipeline::ComputePipeline(const Device& device, const uint32_t* spirv, size_t spirv_bytes,
+                                 uint32_t buffer_count, uint32_t push_constant_bytes,
+                                 const std::vector<uint32_t>& specialization)
+    : device_(device), buffer_count_(buffer_count), push_bytes_(push_constant_bytes) {
+  VkDevice dev = device.handle();
+  VkShaderModuleCreateInfo minfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  minfo.codeSize = spirv_bytes;
+  minfo.pCode = spirv;
+  VK_CHECK(vkCreateShaderModule(dev, &minfo, nullptr, &module_));
+
+  std::vector<VkDescriptorSetLayoutBinding> bindings(buffer_count);
+  for (uint32_t i = 0; i < buffer_count; ++i)
+    bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo linfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  linfo.bindingCount = buffer_count;
+  linfo.pBindings = bindings.data();
+  VK_CHECK(vkCreateDescriptorSetLayout(dev, &linfo, nullptr, &set_layout_));
+
+  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_constant_bytes};
+  VkPipelineLayoutCreateInfo plinfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  plinfo.setLayoutCount = 1;
+  plinfo.pSetLayouts = &set_layout_;
+  plinfo.pushConstantRangeCount = push_constant_bytes ? 1 : 0;
+  plinfo.pPushConstantRanges = &range;
+  VK_CHECK(vkCreatePipelineLayout(dev, &plinfo, nullptr, &layout_));
+
+  std::vector<VkSpecializationMapEntry> entries(specialization.size());
+  for (uint32_t i = 0; i < specialization.size(); ++i) entries[i] = {i, i * 4u, 4};
+  VkSpecializationInfo spec{uint32_t(entries.size()), entries.data(), specialization.size() * 4,
+                            specialization.data()};
+  VkComputePipelineCreateInfo cinfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  cinfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  cinfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  cinfo.stage.module = module_;
+  cinfo.stage.pName = "main";
+  cinfo.stage.pSpecializationInfo = specialization.empty() ? nullptr : &spec;
+  cinfo.layout = layout_;
+  VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cinfo, nullptr, &pipeline_));
+
+  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffer_count};
+  VkDescriptorPoolCreateInfo poolinfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  poolinfo.maxSets = 1;
+  poolinfo.poolSizeCount = 1;
+  poolinfo.pPoolSizes = &size;
+  VK_CHECK(vkCreateDescriptorPool(dev, &poolinfo, nullptr, &pool_));
+  VkDescriptorSetAllocateInfo ainfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  ainfo.descriptorPool = pool_;
+  ainfo.descriptorSetCount = 1;
+  ainfo.pSetLayouts = &set_layout_;
+  VK_CHECK(vkAllocateDescriptorSets(dev, &ainfo, &set_));
+}
+
+ComputePipeline::~ComputePipeline() {
+  VkDevice dev = device_.handle();
+  if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);
+  if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
+  if (layout_) vkDestroyPipelineLayout(dev, layout_, nullptr);
+  if (set_layout_) vkDestroyDescriptorSetLayout(dev, set_layout_, nullptr);
+  if (module_) vkDestroyShaderModule(dev, module_, nullptr);
+}
+
+void ComputePipeline::bind(std::initializer_list<const Buffer*> buffers) {
+  if (buffers.size() != buffer_count_) throw std::logic_error("ComputePipeline::bind: wrong buffer count");
+  std::vector<VkDescriptorBufferInfo> infos;
+  std::vector<VkWriteDescriptorSet> writes;
+  infos.reserve(buffers.size());
+  uint32_t i = 0;
+  for (const Buffer* b : buffers) {
+    infos.push_back({b->handle(), 0, VK_WHOLE_SIZE});
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set_;
+    w.dstBinding = i++;
+    w.descriptorCount = 1;
+    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    w.pBufferInfo = &infos.back();
+    writes.push_back(w);
+  }
+  vkUpdateDescriptorSets(device_.handle(), uint32_t(writes.size()), writes.data(), 0, nullptr);
+}
+
+}  // namespace sbn

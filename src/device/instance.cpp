@@ -1,0 +1,95 @@
+#include "device/instance.h"
+
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include "device/vk_check.h"
+
+namespace sbn {
+
+namespace {
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+std::atomic<int> g_process_errors{0};
+
+bool layer_present(const char* name) {
+  uint32_t count = 0;
+  vkEnumerateInstanceLayerProperties(&count, nullptr);
+  std::vector<VkLayerProperties> layers(count);
+  vkEnumerateInstanceLayerProperties(&count, layers.data());
+  for (const auto& l : layers)
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
+}  // namespace
+
+Instance::Instance(bool validation) {
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "sbn";
+  app.apiVersion = VK_API_VERSION_1_2;
+
+  VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messenger_info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger_info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                               VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  messenger_info.pfnUserCallback = &Instance::on_message;
+  messenger_info.pUserData = this;
+
+  std::vector<const char*> layers, extensions;
+  if (validation) {
+    if (!layer_present(kValidationLayer))
+      throw NoDeviceError("validation requested but VK_LAYER_KHRONOS_validation is missing: "
+                          "install the package vulkan-validationlayers");
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+
+  VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  info.pApplicationInfo = &app;
+  info.enabledLayerCount = uint32_t(layers.size());
+  info.ppEnabledLayerNames = layers.data();
+  info.enabledExtensionCount = uint32_t(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
+  // Chained so that instance creation and destruction are validated too.
+  if (validation) info.pNext = &messenger_info;
+
+  VkResult r = vkCreateInstance(&info, nullptr, &instance_);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+    throw NoDeviceError(std::string("no Vulkan driver found (vkCreateInstance: ") + vk_result_name(r) +
+                        "): install the package mesa-vulkan-drivers for the lavapipe CPU device");
+  VK_CHECK(r);
+
+  if (validation) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    VK_CHECK(create(instance_, &messenger_info, nullptr, &messenger_));
+  }
+}
+
+Instance::~Instance() {
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    destroy(instance_, messenger_, nullptr);
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+}
+
+VkBool32 Instance::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
+                              const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
+  bool error = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  if (error) {
+    static_cast<Instance*>(self)->errors_++;
+    g_process_errors++;
+  }
+  std::fprintf(stderr, "vulkan %s: %s\n", error ? "ERROR" : "warning", data->pMessage);
+  return VK_FALSE;
+}
+
+}  // namespace sbn
+
+namespace sbn {
+int Instance::process_validation_errors() { return g_process_errors.load(); }
+}  // namespace sbn

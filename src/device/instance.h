@@ -1,0 +1,35 @@
+#pragma once
+// VkInstance, with the Khronos validation layer and a debug-utils messenger when asked for.
+#include <vulkan/vulkan.h>
+
+#include <atomic>
+
+namespace sbn {
+
+class Instance {
+ public:
+  // validation: enable VK_LAYER_KHRONOS_validation; throws if the layer is missing.
+  // Throws NoDeviceError if no Vulkan driver is installed.
+  explicit Instance(bool validation);
+  ~Instance();
+  Instance(const Instance&) = delete;
+  Instance& operator=(const Instance&) = delete;
+
+  VkInstance handle() const { return instance_; }
+  bool validation() const { return messenger_ != VK_NULL_HANDLE; }
+  // Validation messages of severity ERROR seen so far (each is also printed to stderr).
+  int validation_errors() const { return errors_.load(); }
+  // ERROR messages seen by every instance of this process, including destroyed ones.
+  static int process_validation_errors();
+
+ private:
+  static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
+                                                   VkDebugUtilsMessageTypeFlagsEXT types,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                   void* self);
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  std::atomic<int> errors_{0};
+};
+
+}  // namespace sbn

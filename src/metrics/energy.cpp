@@ -1,0 +1,40 @@
+#include "metrics/energy.h"
+
+#include <cmath>
+#include <vector>
+
+namespace sbn {
+
+double energy(const Points& points) {
+  const long n = long(points.size());
+  if (n == 0) return 0.0;
+  std::vector<double> xs(n), ys(n), zs(n), rows(n);
+  for (long i = 0; i < n; ++i) {
+    xs[i] = points[i].x;
+    ys[i] = points[i].y;
+    zs[i] = points[i].z;
+  }
+#pragma omp parallel for schedule(dynamic, 32)
+  for (long i = 0; i < n; ++i) {
+    double s = 0.0;
+#pragma omp simd reduction(+ : s)
+    for (long j = i + 1; j < n; ++j) {
+      double dx = xs[i] - xs[j], dy = ys[i] - ys[j], dz = zs[i] - zs[j];
+      s += std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    rows[i] = s;
+  }
+  double sum = 0.0, comp = 0.0;  // Kahan over rows, in a fixed order
+  for (long i = 0; i < n; ++i) {
+    double y = rows[i] - comp;
+    double t = sum + y;
+    comp = (t - sum) - y;
+    sum = t;
+  }
+  double e2 = 4.0 / 3.0 - 2.0 * sum / (double(n) * double(n));
+  return std::sqrt(std::max(e2, 0.0));
+}
+
+double conjectured_optimal_energy(size_t n) { return 0.8936 * std::pow(double(n), -0.75); }
+
+}  // namespace sbn

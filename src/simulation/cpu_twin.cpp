@@ -1,0 +1,98 @@
+#include "simulation/cpu_twin.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace sbn {
+
+std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs) {
+  const long n = long(x.size());
+  std::vector<glm::dvec3> a(n);
+  const double q2 = qs * qs;
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) {
+    glm::dvec3 sum(0.0);
+    for (long j = 0; j < n; ++j) {
+      glm::dvec3 c = glm::cross(x[j], x[i]);
+      double s2 = glm::dot(c, c);
+      if (!(s2 > 0.0)) continue;
+      double s = std::sqrt(s2);
+      double cosv = glm::dot(x[i], x[j]);
+      double w;
+      switch (law) {
+        case Law::InverseSquare: {
+          double theta = std::atan2(s, cosv);
+          w = 1.0 / (theta * theta);
+          break;
+        }
+        case Law::Cosine: w = std::max(cosv, 0.0); break;
+        default: w = cosv; break;
+      }
+      sum += c * (w / s);
+    }
+    a[i] = q2 * sum;
+  }
+  return a;
+}
+
+glm::dvec3 rotate_by_axis(const glm::dvec3& x, const glm::dvec3& d) {
+  double phi2 = glm::dot(d, d);
+  if (!(phi2 > 0.0)) return x;
+  double phi = std::sqrt(phi2);
+  glm::dvec3 k = d / phi;
+  // |phi| <= 0.25: the truncation error of these series is below 1e-9.
+  double s = phi * (1.0 - phi2 / 6.0 * (1.0 - phi2 / 20.0 * (1.0 - phi2 / 42.0)));
+  double one_minus_c = phi2 / 2.0 * (1.0 - phi2 / 12.0 * (1.0 - phi2 / 30.0));
+  glm::dvec3 r = x * (1.0 - one_minus_c) + glm::cross(k, x) * s + k * (glm::dot(k, x) * one_minus_c);
+  return r / std::sqrt(glm::dot(r, r));
+}
+
+CpuSimulation::CpuSimulation(const SimParams& params, Points start)
+    : p_(params),
+      qs_(params.qs > 0 ? params.qs : default_qs(uint32_t(start.size()), params.law)),
+      x_(std::move(start)),
+      w_(x_.size(), glm::dvec3(0.0)),
+      last_max_step_(std::numeric_limits<double>::infinity()) {
+  validate(p_, uint32_t(x_.size()));
+  a_ = cpu_accelerations(x_, p_.law, qs_);
+}
+
+RunResult CpuSimulation::run(uint32_t iterations) {
+  auto t0 = std::chrono::steady_clock::now();
+  RunResult r;
+  const double dt = p_.dt, vmax = p_.max_step / p_.dt;
+  for (uint32_t it = 0; it < iterations; ++it) {
+    if (last_max_step_ < p_.tolerance) {
+      r.reason = StopReason::Converged;
+      break;
+    }
+    double max_step = 0.0;
+    for (size_t i = 0; i < x_.size(); ++i) {
+      glm::dvec3 d = w_[i] * dt + a_[i] * (0.5 * dt * dt);
+      double len = std::sqrt(glm::dot(d, d));
+      if (len > p_.max_step) {
+        d *= p_.max_step / len;
+        len = p_.max_step;
+      }
+      x_[i] = rotate_by_axis(x_[i], d);
+      max_step = std::max(max_step, len);
+    }
+    auto a_new = cpu_accelerations(x_, p_.law, qs_);
+    for (size_t i = 0; i < x_.size(); ++i) {
+      glm::dvec3 w = p_.damping * w_[i] + 0.5 * (a_[i] + a_new[i]) * dt;
+      double len = std::sqrt(glm::dot(w, w));
+      if (len > vmax) w *= vmax / len;
+      w_[i] = w;
+    }
+    a_ = std::move(a_new);
+    last_max_step_ = max_step;
+    ++r.iterations;
+  }
+  if (last_max_step_ < p_.tolerance) r.reason = StopReason::Converged;
+  r.last_max_step = last_max_step_;
+  r.device_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace sbn

@@ -1,0 +1,37 @@
+#pragma once
+// Double-precision reference of the simulation: the same force laws and the same
+// integrator as shaders/accel.comp and shaders/move.comp, used to check them.
+#include <vector>
+
+#include "sets/point_set.h"
+#include "simulation/params.h"
+
+namespace sbn {
+
+// a_i = qs^2 * sum_{j != i} w(theta_ij) * normalize(x_j x x_i), theta from atan2(|x_j x x_i|, x_j.x_i).
+// Pairs with x_j x x_i == 0 (the particle itself, coincident or exactly antipodal points)
+// have no defined axis and contribute nothing.
+std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs);
+
+// Rotates x about the axis d by the angle |d| (Rodrigues, with series for sin and cos so
+// the shader and the twin agree), then renormalises.
+glm::dvec3 rotate_by_axis(const glm::dvec3& x, const glm::dvec3& d);
+
+class CpuSimulation {
+ public:
+  CpuSimulation(const SimParams& params, Points start);
+  // Runs Algorithm 1 until max_iterations or until an iteration moves no particle more
+  // than the tolerance; can be called again to continue.
+  RunResult run(uint32_t iterations);
+  const Points& positions() const { return x_; }
+  const std::vector<glm::dvec3>& accelerations() const { return a_; }
+
+ private:
+  SimParams p_;
+  double qs_;
+  Points x_;
+  std::vector<glm::dvec3> w_, a_;
+  double last_max_step_;
+};
+
+}  // namespace sbn

@@ -1,0 +1,129 @@
+#include "simulation/gpu_simulation.h"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+#include "shaders/accel.spv.h"
+#include "shaders/move.spv.h"
+
+namespace sbn {
+
+namespace {
+uint32_t bits_of(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+float float_of(uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
+// Largest multiple of 8 (the lavapipe SIMD width) up to 64 that still gives at least
+// 4 workgroups, so both CPU threads get work even at small N.
+uint32_t local_size_for(uint32_t items) {
+  uint32_t local = 64;
+  while (local > 8 && (items + local - 1) / local < 4) local /= 2;
+  return local;
+}
+}  // namespace
+
+GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, const Points& start,
+                             uint32_t iterations_per_submit)
+    : device_(device),
+      p_(params),
+      n_(uint32_t(start.size())),
+      batch_(std::max(1u, iterations_per_submit)),
+      qs_(params.qs > 0 ? params.qs : default_qs(n_, params.law)),
+      move_local_(local_size_for(n_)),
+      accel_local_(local_size_for((n_ + kTargets - 1) / kTargets)),
+      pos_(device, sizeof(float) * 4 * std::max(n_, 1u)),
+      vel_(device, sizeof(float) * 4 * std::max(n_, 1u)),
+      acc_(device, sizeof(float) * 4 * std::max(n_, 1u)),
+      steps_(device, sizeof(uint32_t) * (batch_ + 1)),
+      move_(device, sbn_move_spv, sizeof(sbn_move_spv), 4, sizeof(Push), {move_local_}),
+      accel_(device, sbn_accel_spv, sizeof(sbn_accel_spv), 4, sizeof(Push),
+             {accel_local_, uint32_t(params.law), kTargets}),
+      cmd_(device),
+      timestamps_(device, 2),
+      carried_step_(std::numeric_limits<float>::infinity()) {
+  validate(p_, n_);
+  move_.bind({&pos_, &vel_, &acc_, &steps_});
+  accel_.bind({&pos_, &vel_, &acc_, &steps_});
+  float* x = pos_.as<float>();
+  for (uint32_t i = 0; i < n_; ++i) {
+    x[4 * i + 0] = float(start[i].x);
+    x[4 * i + 1] = float(start[i].y);
+    x[4 * i + 2] = float(start[i].z);
+    x[4 * i + 3] = 0.0f;
+  }
+  record_initial();
+}
+
+GpuSimulation::Push GpuSimulation::push(uint32_t slot, uint32_t mode) const {
+  return {n_, slot, mode, float(p_.dt), float(p_.max_step), float(p_.damping), float(qs_ * qs_),
+          float(p_.tolerance)};
+}
+
+uint32_t GpuSimulation::move_groups() const { return (n_ + move_local_ - 1) / move_local_; }
+uint32_t GpuSimulation::accel_groups() const {
+  uint32_t invocations = (n_ + kTargets - 1) / kTargets;
+  return (invocations + accel_local_ - 1) / accel_local_;
+}
+
+void GpuSimulation::record_initial() {
+  cmd_.begin();
+  Push pc = push(1, 1);
+  cmd_.dispatch(accel_, accel_groups(), &pc);
+  cmd_.submit_and_wait();
+}
+
+RunResult GpuSimulation::run(uint32_t iterations) {
+  RunResult r;
+  const float tol = float(p_.tolerance);
+  uint32_t* steps = steps_.as<uint32_t>();
+  while (r.iterations < iterations && !(carried_step_ < tol)) {
+    uint32_t count = std::min(batch_, iterations - r.iterations);
+    steps[0] = bits_of(carried_step_);
+    VkCommandBuffer cb = cmd_.begin();
+    timestamps_.reset(cb);
+    cmd_.fill(steps_, 4, VkDeviceSize(4) * count, 0);
+    cmd_.barrier();
+    timestamps_.write(cb, 0);
+    for (uint32_t k = 0; k < count; ++k) {
+      Push pc = push(k + 1, 0);
+      cmd_.dispatch(move_, move_groups(), &pc);
+      cmd_.barrier();
+      cmd_.dispatch(accel_, accel_groups(), &pc);
+      cmd_.barrier();
+    }
+    timestamps_.write(cb, 1);
+    cmd_.submit_and_wait();
+    r.device_seconds += timestamps_.seconds_between(0, 1);
+    // Iteration k ran iff steps[k] (the previous iteration's max step) was >= tol.
+    for (uint32_t k = 0; k < count && !(float_of(steps[k]) < tol); ++k) {
+      ++r.iterations;
+      carried_step_ = float_of(steps[k + 1]);
+    }
+  }
+  r.reason = carried_step_ < tol ? StopReason::Converged : StopReason::IterationLimit;
+  r.last_max_step = carried_step_;
+  return r;
+}
+
+Points GpuSimulation::positions() const {
+  Points out(n_);
+  const float* x = pos_.as<float>();
+  for (uint32_t i = 0; i < n_; ++i) out[i] = glm::dvec3(x[4 * i], x[4 * i + 1], x[4 * i + 2]);
+  return out;
+}
+
+std::vector<glm::dvec3> GpuSimulation::accelerations() const {
+  std::vector<glm::dvec3> out(n_);
+  const float* a = acc_.as<float>();
+  for (uint32_t i = 0; i < n_; ++i) out[i] = glm::dvec3(a[4 * i], a[4 * i + 1], a[4 * i + 2]);
+  return out;
+}
+
+}  // namespace sbn

@@ -1,0 +1,55 @@
+#pragma once
+// The simulation on a Vulkan device: positions, velocities and accelerations stay in device
+// buffers; each submission records a batch of iterations (move, then accelerate + velocity
+// update, with barriers) and the host reads back only the per-iteration max displacement.
+#include <memory>
+#include <vector>
+
+#include "device/buffer.h"
+#include "device/commands.h"
+#include "device/compute_pipeline.h"
+#include "device/device.h"
+#include "device/timestamps.h"
+#include "sets/point_set.h"
+#include "simulation/params.h"
+
+namespace sbn {
+
+class GpuSimulation {
+ public:
+  // Uploads the start, computes the initial accelerations (velocities start at 0).
+  GpuSimulation(const Device& device, const SimParams& params, const Points& start,
+                uint32_t iterations_per_submit = 64);
+  // Runs up to `iterations` more iterations, stopping early on convergence.
+  RunResult run(uint32_t iterations);
+  Points positions() const;
+  std::vector<glm::dvec3> accelerations() const;
+  double qs() const { return qs_; }
+  // Dispatch shape of the all-pairs kernel (for reports).
+  uint32_t accel_local_size() const { return accel_local_; }
+  uint32_t targets_per_invocation() const { return kTargets; }
+
+ private:
+  struct Push {
+    uint32_t n, slot, mode;
+    float dt, max_step, damping, qs2, tolerance;
+  };
+  static constexpr uint32_t kTargets = 4;
+  void record_initial();
+  Push push(uint32_t slot, uint32_t mode) const;
+  uint32_t move_groups() const;
+  uint32_t accel_groups() const;
+
+  const Device& device_;
+  SimParams p_;
+  uint32_t n_, batch_;
+  double qs_;
+  uint32_t move_local_, accel_local_;
+  Buffer pos_, vel_, acc_, steps_;
+  ComputePipeline move_, accel_;
+  Commands cmd_;
+  Timestamps timestamps_;
+  float carried_step_;  // largest displacement of the last iteration run (+inf before any)
+};
+
+}  // namespace sbn
