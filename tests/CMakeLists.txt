@@ -1,1 +1,10 @@
+include(GoogleTest)
+# Every test runs on lavapipe with validation on; a validation error fails the test.
+set(SBN_TEST_ENV "SBN_VALIDATION=1;VK_LOADER_DRIVERS_SELECT=*lvp*;XDG_RUNTIME_DIR=/tmp")
 
+add_subdirectory(simulation)
+foreach(part tables metrics)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
