@@ -9,15 +9,27 @@ layout(constant_id = 2) const uint TARGETS = 4u;  // particles per invocation: t
 const uint MAX_TARGETS = 8u;
 const uint BLOCK = 32u;  // j terms summed per partial sum, before the compensated outer sum
 
+// theta = atan2(s, c) for s >= 0, without the device's atan2 (lavapipe's is off by up to
+// ~350 ULP): reduce to [0, 1] and use the degree-17 odd polynomial of Abramowitz & Stegun
+// 4.4.49 (|error| <= 2e-8).
+float angle_between(float s, float c) {
+  float ac = abs(c);
+  bool swap = s > ac;
+  float t = swap ? ac / s : s / ac;
+  float t2 = t * t;
+  float p = t * (1.0 + t2 * (-0.3333314528 + t2 * (0.1999355085 + t2 * (-0.1420889944 + t2 * (0.1065626393 +
+            t2 * (-0.0752896400 + t2 * (0.0429096138 + t2 * (-0.0161657367 + t2 * 0.0028662257))))))));
+  float r = swap ? 1.5707963268 - p : p;
+  return c < 0.0 ? 3.1415926536 - r : r;
+}
+
 // Weight over |x_j x x_i| for one pair; 0 where the cross product vanishes (self,
 // coincident, antipodal: no defined axis).
-float weight_over_sin(vec3 xi, vec3 xj, vec3 c) {
-  float s2 = dot(c, c);
-  float cosv = dot(xi, xj);
+float weight_over_sin(float s2, float cosv) {
   float inv_s = inversesqrt(s2);
   float w;
   if (LAW == 0u) {
-    float theta = atan(s2 * inv_s, cosv);  // atan2 keeps precision for close pairs; acos does not
+    float theta = angle_between(s2 * inv_s, cosv);
     w = 1.0 / (theta * theta);
   } else if (LAW == 1u) {
     w = max(cosv, 0.0);
@@ -48,8 +60,10 @@ void main() {
     for (uint j = j0; j < j1; ++j) {
       vec3 xj = pos[j].xyz;
       for (uint t = 0u; t < TARGETS; ++t) {
-        vec3 c = cross(xj, xi[t]);
-        part[t] += c * weight_over_sin(xi[t], xj, c);
+        // (x_j - x_i) x x_i equals x_j x x_i, but the difference is exact for close pairs,
+        // so the cross product keeps full relative precision where it is smallest.
+        vec3 c = cross(xj - xi[t], xi[t]);
+        part[t] += c * weight_over_sin(dot(c, c), dot(xi[t], xj));
       }
     }
     // Kahan: the outer sum over blocks keeps float32 accuracy at large N.

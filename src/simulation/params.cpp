@@ -22,9 +22,11 @@ Law parse_law(std::string_view text) {
 }
 
 double default_qs(uint32_t n, Law law) {
-  (void)n;
+  // Empirical (docs/simulation.md): the stiffness of the inverse-square law grows like
+  // qs^2 N^(3/2), so a fixed dt needs qs to fall with N; 10 at N = 1024 converges, 20
+  // oscillates at the clamp D. The cosine laws are far softer and take the same value.
   (void)law;
-  return 1.0;
+  return 10.0 * std::pow(1024.0 / double(n), 0.625);
 }
 
 void validate(const SimParams& p, uint32_t n) {

@@ -1,0 +1,72 @@
+// The shader against its double-precision twin: one force evaluation on the same
+// positions, and the quality a whole run reaches.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "metrics/energy.h"
+#include "sets/basic_sets.h"
+#include "simulation/cpu_twin.h"
+#include "simulation/gpu_simulation.h"
+#include "support/vulkan_test.h"
+
+namespace sbn {
+namespace {
+
+class TwinAgreement : public test::VulkanTest, public ::testing::WithParamInterface<std::tuple<Law, uint32_t>> {};
+
+// Worst |a_gpu - a_cpu| over particles, relative to the largest |a_cpu|.
+double relative_force_error(const std::vector<glm::dvec3>& gpu, const std::vector<glm::dvec3>& cpu) {
+  double worst = 0.0, scale = 0.0;
+  for (size_t i = 0; i < cpu.size(); ++i) {
+    worst = std::max(worst, glm::length(gpu[i] - cpu[i]));
+    scale = std::max(scale, glm::length(cpu[i]));
+  }
+  return worst / scale;
+}
+
+TEST_P(TwinAgreement, OneForceEvaluationAgrees) {
+  auto [law, n] = GetParam();
+  // Float32 positions on both sides, so only the force arithmetic differs.
+  Points x = random_points(n, 7);
+  for (auto& p : x) p = glm::dvec3(glm::vec3(p));
+  SimParams params;
+  params.law = law;
+  params.qs = 3.0;
+  GpuSimulation gpu(device(), params, x);
+  double err = relative_force_error(gpu.accelerations(), cpu_accelerations(gpu.positions(), law, params.qs));
+  std::printf("[ measure ] law=%s N=%u max relative force error %.3e\n", std::string(law_name(law)).c_str(), n, err);
+  EXPECT_LT(err, 1e-5);
+}
+
+INSTANTIATE_TEST_SUITE_P(Laws, TwinAgreement,
+                         ::testing::Combine(::testing::Values(Law::InverseSquare, Law::Cosine, Law::CosineAll),
+                                            ::testing::Values(256u, 2048u)),
+                         [](const auto& info) {
+                           std::string law(law_name(std::get<0>(info.param)));
+                           for (auto& c : law) c = c == '-' ? '_' : c;
+                           return law + "_N" + std::to_string(std::get<1>(info.param));
+                         });
+
+class TwinRun : public test::VulkanTest {};
+
+TEST_F(TwinRun, FullRunReachesTheSameEnergy) {
+  for (uint32_t n : {64u, 256u}) {
+    SimParams params;  // defaults, converge or 4000 iterations
+    params.max_iterations = 4000;
+    params.tolerance = 1e-6;
+    Points start = random_points(n, 3);
+    GpuSimulation gpu(device(), params, start);
+    gpu.run(params.max_iterations);
+    CpuSimulation cpu(params, start);
+    cpu.run(params.max_iterations);
+    double eg = energy(gpu.positions()), ec = energy(cpu.positions());
+    std::printf("[ measure ] N=%u energy gpu %.6e cpu twin %.6e relative difference %.2e\n", n, eg, ec,
+                std::abs(eg - ec) / ec);
+    EXPECT_LT(std::abs(eg - ec) / ec, 1e-3);
+  }
+}
+
+}  // namespace
+}  // namespace sbn
