@@ -14,29 +14,29 @@ const uint BLOCK = 32u;  // j terms summed per partial sum, before the compensat
 // 4.4.49 (|error| <= 2e-8).
 float angle_between(float s, float c) {
   float ac = abs(c);
-  bool swap = s > ac;
-  float t = swap ? ac / s : s / ac;
+  float t = min(s, ac) / max(s, ac);
   float t2 = t * t;
   float p = t * (1.0 + t2 * (-0.3333314528 + t2 * (0.1999355085 + t2 * (-0.1420889944 + t2 * (0.1065626393 +
             t2 * (-0.0752896400 + t2 * (0.0429096138 + t2 * (-0.0161657367 + t2 * 0.0028662257))))))));
-  float r = swap ? 1.5707963268 - p : p;
+  float r = s > ac ? 1.5707963268 - p : p;
   return c < 0.0 ? 3.1415926536 - r : r;
 }
 
 // Weight over |x_j x x_i| for one pair; 0 where the cross product vanishes (self,
-// coincident, antipodal: no defined axis).
+// coincident, antipodal: no defined axis). One sqrt and (inverse square) two divisions:
+// on lavapipe inversesqrt is itself a sqrt and a division.
 float weight_over_sin(float s2, float cosv) {
-  float inv_s = inversesqrt(s2);
-  float w;
+  float s = sqrt(s2);
+  float w_over_s;
   if (LAW == 0u) {
-    float theta = angle_between(s2 * inv_s, cosv);
-    w = 1.0 / (theta * theta);
+    float theta = angle_between(s, cosv);
+    w_over_s = 1.0 / (theta * theta * s);
   } else if (LAW == 1u) {
-    w = max(cosv, 0.0);
+    w_over_s = max(cosv, 0.0) / s;
   } else {
-    w = cosv;
+    w_over_s = cosv / s;
   }
-  return s2 > 0.0 ? w * inv_s : 0.0;
+  return s2 > 0.0 ? w_over_s : 0.0;
 }
 
 void main() {

@@ -10,9 +10,12 @@ double energy(const Points& points) {
   if (n == 0) return 0.0;
   std::vector<double> xs(n), ys(n), zs(n), rows(n);
   for (long i = 0; i < n; ++i) {
-    xs[i] = points[i].x;
-    ys[i] = points[i].y;
-    zs[i] = points[i].z;
+    // Normalised in double: float32 inputs are unit only to ~1e-7, and at N = 4096 that
+    // much error in the distances moves E^2 (~3e-6) by percents.
+    glm::dvec3 u = points[i] / std::sqrt(glm::dot(points[i], points[i]));
+    xs[i] = u.x;
+    ys[i] = u.y;
+    zs[i] = u.z;
   }
 #pragma omp parallel for schedule(dynamic, 32)
   for (long i = 0; i < n; ++i) {

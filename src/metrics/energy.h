@@ -4,7 +4,7 @@
 
 namespace sbn {
 
-// Double precision throughout. Distances come from the coordinate differences (not
+// Points are renormalised in double first. Double precision throughout. Distances come from the coordinate differences (not
 // sqrt(2 - 2 dot), which cancels for close pairs); each row is summed on its own and
 // the rows are added in order with compensated summation, so the result does not
 // depend on the thread count and stays accurate at N = 16384.

@@ -34,7 +34,7 @@ class GpuSimulation {
     uint32_t n, slot, mode;
     float dt, max_step, damping, qs2, tolerance;
   };
-  static constexpr uint32_t kTargets = 4;
+  static constexpr uint32_t kTargets = 8;
   void record_initial();
   Push push(uint32_t slot, uint32_t mode) const;
   uint32_t move_groups() const;

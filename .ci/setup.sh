@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# One-command set-up on Debian 12: installs missing packages, builds, then either bakes
+# the tables (`bake`) or runs the test suite (`test`). See README.md.
+set -euo pipefail
+mode=${1:-test}
+root=$(cd "$(dirname "$0")/.." && pwd)
+cd "$root"
+
+packages=(cmake ninja-build g++ pkg-config googletest libgtest-dev
+          mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
+          glslang-tools glslang-dev spirv-tools libglm-dev nlohmann-json3-dev libssl-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  sudo=""; [ "$(id -u)" -ne 0 ] && sudo=sudo
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# lavapipe needs a runtime dir only to silence its warning; headless machines often lack one.
+export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build
+
+case "$mode" in
+  bake) ./build/baker/sbn-bake --sizes 32..4096 --out tables ;;
+  test) cd build && ctest --output-on-failure ;;
+  *) echo "usage: $0 bake|test" >&2; exit 2 ;;
+esac
