@@ -19,10 +19,11 @@ target_link_libraries(sbn_simulation PUBLIC sbn_device sbn_sets PRIVATE sbn_shad
 add_library(sbn_cli STATIC cli/args.cpp cli/device_options.cpp)
 target_link_libraries(sbn_cli PUBLIC sbn_device)
 
-add_executable(sbn-gen cli/sbn_gen.cpp)
-target_link_libraries(sbn-gen PRIVATE sbn_cli sbn_simulation sbn_metrics)
-
 # Parts with their own build files (each a library, its tools, nothing Vulkan unless stated).
 include(${CMAKE_CURRENT_SOURCE_DIR}/sets/peers.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/metrics/quality.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/tables/tables.cmake OPTIONAL)
+
+add_executable(sbn-gen cli/sbn_gen.cpp)
+target_link_libraries(sbn-gen PRIVATE sbn_cli sbn_simulation sbn_metrics sbn_peers)
+

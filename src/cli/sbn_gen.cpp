@@ -1,4 +1,5 @@
 // sbn-gen: generates one point set on the unit sphere and writes it as "x y z" lines.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -7,6 +8,7 @@
 #include "cli/device_options.h"
 #include "metrics/energy.h"
 #include "sets/basic_sets.h"
+#include "sets/named_sets.h"
 #include "sets/point_file.h"
 #include "simulation/cpu_twin.h"
 #include "simulation/gpu_simulation.h"
@@ -14,12 +16,13 @@
 namespace {
 
 const char* kHelp =
-    "usage: sbn-gen --method sbn|fibonacci|random --n N --out FILE [options]\n"
+    "usage: sbn-gen --method METHOD --n N --out FILE [options]\n"
     "\n"
     "Writes N unit vectors, one 'x y z' line each (9 significant digits), and prints a\n"
     "one-line summary. FILE '-' writes to stdout (the summary then goes to stderr).\n"
     "\n"
-    "  --method M           sbn (particle simulation, default), fibonacci, random\n"
+    "  --method M           sbn (particle simulation, default), or a peer set: fibonacci,\n"
+    "                       random, hammersley, sobol, lp, healpix (N = 12 k^2)\n"
     "  --n N                number of points, 2..1048576\n"
     "  --law L              inverse-square (default), cosine, cosine-all\n"
     "  --qs Q               charge (default: depends on N and the law, see docs/simulation.md)\n"
@@ -52,8 +55,12 @@ int gen(int argc, char** argv) {
   }
 
   std::string method = args.get("method", "sbn");
-  if (method != "sbn" && method != "fibonacci" && method != "random")
-    throw UsageError("unknown --method '" + method + "' (expected sbn, fibonacci or random)");
+  auto peers = named_set_methods();
+  if (method != "sbn" && std::find(peers.begin(), peers.end(), method) == peers.end()) {
+    std::string names = "sbn";
+    for (const auto& m : peers) names += ", " + m;
+    throw UsageError("unknown --method '" + method + "' (expected one of " + names + ")");
+  }
   if (!args.has("n")) throw UsageError("--n is required");
   uint32_t n = uint32_t(args.integer("n", 0, 2, 1u << 20));
   if (!args.has("out")) throw UsageError("--out is required");
@@ -77,8 +84,8 @@ int gen(int argc, char** argv) {
   Points points;
   std::string summary;
   char buf[512];
-  if (method == "fibonacci" || method == "random") {
-    points = method == "fibonacci" ? fibonacci_points(n) : random_points(n, seed);
+  if (method != "sbn") {
+    points = generate_named_set(method, n, seed);
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::snprintf(buf, sizeof buf, "method=%s N=%u energy=%.6e wall=%.3fs", method.c_str(), n, energy(points), secs);
     summary = buf;

@@ -1,0 +1,205 @@
+// sbn-bake: bakes one tuned spherical blue noise set per size into tables a renderer embeds.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <unistd.h>
+
+#include "cli/args.h"
+#include "cli/device_options.h"
+#include "metrics/energy.h"
+#include "sets/basic_sets.h"
+#include "size_spec.h"
+#include "tables/manifest.h"
+#include "tables/sha256.h"
+#include "tuner.h"
+
+namespace {
+
+const char* kVersion = "sbn-bake 0.1.0";
+
+const char* kHelp =
+    "usage: sbn-bake --sizes SPEC [--out DIR] [options]\n"
+    "\n"
+    "Bakes one spherical blue noise point set per size, with qs tuned per size, into DIR\n"
+    "(default tables/): sbn_NNNN.h (C/C++ and GLSL), sbn_NNNN.bin, sbn_tables.h and\n"
+    "manifest.json. Sizes whose files already match the manifest and these settings are\n"
+    "kept unless --force.\n"
+    "\n"
+    "  --sizes SPEC         N, A..B (doubling: 32..4096), A..B:S (step S), comma lists;\n"
+    "                       each size 2..65536\n"
+    "  --out DIR            output directory (default tables)\n"
+    "  --law L              inverse-square (default), cosine, cosine-all\n"
+    "  --iterations K       iteration limit per candidate (default 2000)\n"
+    "  --candidates C       qs candidates per start (default 4)\n"
+    "  --seed S             seed of the random start (default 1)\n"
+    "  --force              re-bake sizes that are already current\n";
+
+using Clock = std::chrono::steady_clock;
+
+std::string fixed(double v, const char* fmt = "%.6g") {
+  char b[64];
+  std::snprintf(b, sizeof b, fmt, v);
+  return b;
+}
+
+int bake(int argc, char** argv) {
+  using namespace sbn;
+  std::set<std::string> options = {"sizes", "out", "law", "iterations", "candidates", "seed"};
+  std::set<std::string> flags = {"help", "force"};
+  add_device_options(options, flags);
+  Args args(argc, argv, options, flags);
+  if (args.has("help")) {
+    std::printf("%s%s", kHelp, kDeviceHelp);
+    return 0;
+  }
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  if (args.has("list-devices")) {
+    Instance instance(false);
+    std::printf("%s", describe_devices(instance).c_str());
+    return 0;
+  }
+  if (!args.has("sizes")) throw UsageError("--sizes is required (e.g. --sizes 32..4096)");
+  std::vector<uint32_t> sizes;
+  try {
+    sizes = parse_size_spec(args.get("sizes", ""));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--sizes: ") + e.what());
+  }
+  std::string out = args.get("out", "tables");
+  TuneSettings settings;
+  settings.law = parse_law(args.get("law", "inverse-square"));
+  settings.max_iterations = uint32_t(args.integer("iterations", settings.max_iterations, 1, 1000000));
+  settings.steps_per_start = uint32_t(args.integer("candidates", settings.steps_per_start, 1, 64));
+  settings.seed = args.integer("seed", settings.seed, 0, UINT64_MAX);
+  bool force = args.has("force");
+
+  // The flags that change the result; they go into every regenerating command.
+  std::string setting_flags;
+  if (args.has("law")) setting_flags += " --law " + std::string(law_name(settings.law));
+  if (args.has("iterations")) setting_flags += " --iterations " + std::to_string(settings.max_iterations);
+  if (args.has("candidates")) setting_flags += " --candidates " + std::to_string(settings.steps_per_start);
+  if (args.has("seed")) setting_flags += " --seed " + std::to_string(settings.seed);
+
+  std::string list;
+  for (uint32_t n : sizes) list += (list.empty() ? "" : " ") + std::to_string(n);
+  std::fprintf(stderr, "sbn-bake: sizes %s\n", list.c_str());
+
+  // Fail on an unwritable directory before spending any time.
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec || access(out.c_str(), W_OK) != 0) throw UsageError("cannot write to directory '" + out + "'");
+  // Temporary files of a bake that was killed mid-write.
+  for (const auto& f : std::filesystem::directory_iterator(out))
+    if (f.path().filename().string().find(".tmp.") != std::string::npos) std::filesystem::remove(f.path());
+
+  DeviceSession session = open_device(args);
+  const Device& device = *session.device;
+  nlohmann::json settings_json = {{"law", law_name(settings.law)},
+                                  {"max_iterations", settings.max_iterations},
+                                  {"tolerance", settings.tolerance},
+                                  {"check_every", settings.check_every},
+                                  {"plateau", settings.plateau},
+                                  {"candidates_per_start", settings.steps_per_start},
+                                  {"random_start_max_n", settings.random_start_max_n},
+                                  {"seed", settings.seed},
+                                  {"device", device.name()},
+                                  {"tool_version", kVersion}};
+
+  // Every table the directory holds now and still verifies: kept unless re-baked below.
+  std::map<uint32_t, BakedTable> tables;
+  std::map<uint32_t, bool> current;
+  std::string manifest_path = out + "/" + kManifestName;
+  if (std::filesystem::exists(manifest_path)) {
+    try {
+      Manifest m = read_manifest(manifest_path);
+      for (const auto& e : m.tables) {
+        TableLoad load = load_table(out + "/" + e.bin);
+        if (!load.ok() || sha256_hex(read_file_bytes(out + "/" + e.bin)) != e.bin_sha256) continue;
+        BakedTable b;
+        b.table = Table{e.n, e.qs, e.energy, e.law, load.table.encoding, load.table.xyz, e.name};
+        b.tuning = e.tuning;
+        b.command = e.command;
+        tables[e.n] = b;
+        current[e.n] = e.tuning.value("settings", nlohmann::json()) == settings_json;
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "sbn-bake: ignoring unreadable %s (%s)\n", manifest_path.c_str(), e.what());
+    }
+  }
+
+  BakeOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion};
+  auto t0 = Clock::now();
+  double work_total = 0, work_done = 0;  // cost model: N^2 per size
+  for (uint32_t n : sizes) work_total += double(n) * n;
+  int failures = 0;
+  for (size_t idx = 0; idx < sizes.size(); ++idx) {
+    uint32_t n = sizes[idx];
+    if (!force && current[n]) {
+      std::fprintf(stderr, "[%zu/%zu] N=%u current, kept (--force re-bakes)\n", idx + 1, sizes.size(), n);
+      work_done += double(n) * n;
+      continue;
+    }
+    auto progress = [&](const Candidate& c) {
+      double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+      std::fprintf(stderr, "[%zu/%zu] N=%u start=%s qs=%.4g iterations=%u stop=%s E=%.6e (%.1fs elapsed)\n",
+                   idx + 1, sizes.size(), n, c.start.c_str(), c.qs, c.iterations, c.stop.c_str(), c.energy, elapsed);
+    };
+    TuneResult r = tune_size(device, n, settings, progress);
+    double fib = energy(fibonacci_points(n));
+    work_done += double(n) * n;
+    double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    double left = work_done > 0 ? elapsed * (work_total - work_done) / work_done : 0;
+    std::fprintf(stderr, "[%zu/%zu] N=%u best qs=%.4g E=%.6e (Fibonacci %.6e, optimum ratio %.5f) %.1fs, ~%.0fs left\n",
+                 idx + 1, sizes.size(), n, r.best.qs, r.best.energy, fib, r.best.energy / conjectured_optimal_energy(n),
+                 r.seconds, left);
+    if (!(r.best.energy < fib)) {
+      std::fprintf(stderr, "sbn-bake: N=%u: best energy %.6e is not below spherical Fibonacci's %.6e; not written\n",
+                   n, r.best.energy, fib);
+      ++failures;
+      continue;
+    }
+    BakedTable b;
+    b.table.n = n;
+    b.table.qs = r.best.qs;
+    b.table.law = std::string(law_name(settings.law));
+    b.table.xyz.reserve(3 * n);
+    Points unit;
+    for (const auto& p : r.points) {
+      glm::vec3 f(p);
+      b.table.xyz.insert(b.table.xyz.end(), {f.x, f.y, f.z});
+      unit.push_back(glm::dvec3(f));
+    }
+    b.table.energy = energy(unit);
+    nlohmann::json tried = nlohmann::json::array();
+    for (const auto& c : r.tried)
+      tried.push_back({{"start", c.start}, {"qs", c.qs}, {"iterations", c.iterations}, {"stop", c.stop},
+                       {"energy", c.energy}, {"seconds", std::round(c.seconds * 1000) / 1000}});
+    b.tuning = {{"settings", settings_json},
+                {"start", r.best.start},
+                {"iterations", r.best.iterations},
+                {"seconds", std::round(r.seconds * 1000) / 1000},
+                {"fibonacci_energy", fib},
+                {"candidates", tried}};
+    b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out + setting_flags;
+    tables[n] = b;
+    // Written after every size: an interrupted bake keeps what it finished.
+    std::vector<BakedTable> all;
+    for (const auto& [k, v] : tables) all.push_back(v);
+    write_table_set(out, all, opts);
+  }
+  double total = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::fprintf(stderr, "sbn-bake: %zu size(s) in %.1fs, %d failed, tables in %s\n", sizes.size(), total, failures,
+               out.c_str());
+  if (tables.empty()) return 1;
+  // Re-write once so the index header and manifest exist even if every size was current.
+  std::vector<BakedTable> all;
+  for (const auto& [k, v] : tables) all.push_back(v);
+  write_table_set(out, all, opts);
+  return failures ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return sbn::run_tool("sbn-bake", bake, argc, argv); }
