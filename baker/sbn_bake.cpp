@@ -131,14 +131,17 @@ int bake(int argc, char** argv) {
 
   BakeOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion};
   auto t0 = Clock::now();
-  double work_total = 0, work_done = 0;  // cost model: N^2 per size
-  for (uint32_t n : sizes) work_total += double(n) * n;
+  // Cost model for the time-left estimate: the all-pairs work, plus a fixed cost per size
+  // (pipeline creation and shader compilation) worth about 450^2 pairs.
+  auto cost = [](uint32_t n) { return double(n) * n + 2e5; };
+  double work_total = 0, work_done = 0;
+  for (uint32_t n : sizes) work_total += cost(n);
   int failures = 0;
   for (size_t idx = 0; idx < sizes.size(); ++idx) {
     uint32_t n = sizes[idx];
     if (!force && current[n]) {
       std::fprintf(stderr, "[%zu/%zu] N=%u current, kept (--force re-bakes)\n", idx + 1, sizes.size(), n);
-      work_done += double(n) * n;
+      work_done += cost(n);
       continue;
     }
     auto progress = [&](const Candidate& c) {
@@ -148,7 +151,7 @@ int bake(int argc, char** argv) {
     };
     TuneResult r = tune_size(device, n, settings, progress);
     double fib = energy(fibonacci_points(n));
-    work_done += double(n) * n;
+    work_done += cost(n);
     double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     double left = work_done > 0 ? elapsed * (work_total - work_done) / work_done : 0;
     std::fprintf(stderr, "[%zu/%zu] N=%u best qs=%.4g E=%.6e (Fibonacci %.6e, optimum ratio %.5f) %.1fs, ~%.0fs left\n",

@@ -1,0 +1,12 @@
+add_executable(baker_tests size_spec_test.cpp)
+target_link_libraries(baker_tests PRIVATE sbn_baker GTest::gtest_main)
+gtest_discover_tests(baker_tests TEST_PREFIX baker. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
+
+add_test(NAME baker.sbn_bake_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sbn_bake_cli_test.sh $<TARGET_FILE:sbn-bake> $<TARGET_FILE:sbn-table>)
+set_tests_properties(baker.sbn_bake_cli PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
+
+# The committed tables: every one verifies against its manifest (SHA-256, loader, header
+# floats equal to the .bin's bit for bit).
+add_test(NAME baker.committed_tables_verify
+         COMMAND $<TARGET_FILE:sbn-table> verify ${PROJECT_SOURCE_DIR}/tables/manifest.json)

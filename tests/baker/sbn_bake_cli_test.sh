@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# sbn-bake end to end on small sizes: reproducible bytes, skipping current sizes,
+# verification, and a clean refusal of bad input.
+set -u
+bake=$1 table=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail=0
+say() { echo "FAIL: $*"; fail=1; }
+
+# Two bakes with the same command line (the --out path is part of it, so the same
+# relative path from two working directories) give the same table bytes.
+mkdir -p "$dir/x" "$dir/y"
+(cd "$dir/x" && "$bake" --sizes 24,32 --out a 2>"$dir/log1") || say "first bake failed: $(tail -3 "$dir/log1")"
+(cd "$dir/y" && "$bake" --sizes 24,32 --out a 2>/dev/null) || say "second bake failed"
+grep -q "sizes 24 32" "$dir/log1" || say "expanded size list not printed"
+for f in sbn_0024.bin sbn_0024.h sbn_0032.bin sbn_0032.h sbn_tables.h; do
+  cmp -s "$dir/x/a/$f" "$dir/y/a/$f" || say "$f differs between two bakes"
+done
+mv "$dir/x/a" "$dir/a"
+"$table" verify "$dir/a/manifest.json" || say "verify of a fresh bake failed"
+
+# A re-run keeps current sizes; --force re-bakes them to the same bytes.
+cp "$dir/a/sbn_0032.bin" "$dir/keep.bin"
+"$bake" --sizes 24,32 --out "$dir/a" 2>"$dir/log2" || say "re-run failed"
+[ "$(grep -c 'current, kept' "$dir/log2")" -eq 2 ] || say "re-run did not keep both sizes: $(cat "$dir/log2")"
+"$bake" --sizes 32 --out "$dir/a" --force 2>"$dir/log3" || say "--force failed"
+grep -q "current, kept" "$dir/log3" && say "--force kept a size"
+cmp -s "$dir/a/sbn_0032.bin" "$dir/keep.bin" || say "--force re-bake changed the bytes"
+grep -q '"n": 24' "$dir/a/manifest.json" || say "a partial re-bake dropped N=24 from the manifest"
+
+# A damaged table is re-baked, not kept.
+printf 'x' | dd of="$dir/a/sbn_0024.bin" bs=1 seek=100 conv=notrunc 2>/dev/null
+"$table" verify "$dir/a/manifest.json" >/dev/null 2>&1 && say "verify accepted a flipped byte"
+"$bake" --sizes 24 --out "$dir/a" 2>"$dir/log4" || say "re-bake of a damaged size failed"
+grep -q "current, kept" "$dir/log4" && say "a damaged size was kept"
+"$table" verify "$dir/a/manifest.json" || say "verify after repair failed"
+
+# Bad input: one line, exit 2, nothing written.
+for spec in abc 0 4096..32 70000 32..64:0; do
+  "$bake" --sizes "$spec" --out "$dir/bad" >"$dir/out" 2>"$dir/err"; rc=$?
+  [ $rc -eq 2 ] || say "--sizes $spec: exit $rc"
+  [ "$(wc -l <"$dir/err")" -eq 1 ] || say "--sizes $spec: not one line: $(cat "$dir/err")"
+  [ -e "$dir/bad" ] && say "--sizes $spec created the output directory"
+done
+"$bake" --sizes 32 --out /proc/no/such >/dev/null 2>"$dir/err"; [ $? -eq 2 ] || say "unwritable --out not exit 2"
+"$bake" --sizes 32 --bogus >/dev/null 2>&1; [ $? -eq 2 ] || say "unknown flag not exit 2"
+exit $fail
