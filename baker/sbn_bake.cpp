@@ -38,12 +38,6 @@ const char* kHelp =
 
 using Clock = std::chrono::steady_clock;
 
-std::string fixed(double v, const char* fmt = "%.6g") {
-  char b[64];
-  std::snprintf(b, sizeof b, fmt, v);
-  return b;
-}
-
 int bake(int argc, char** argv) {
   using namespace sbn;
   std::set<std::string> options = {"sizes", "out", "law", "iterations", "candidates", "seed"};

@@ -30,7 +30,7 @@ uint32_t encode_oct32(const float v[3]) {
   for (int dy = 0; dy < 2; ++dy) {
     for (int dx = 0; dx < 2; ++dx) {
       uint32_t code = pack(clamp_snorm(fx + dx), clamp_snorm(fy + dy));
-      float d[3];
+      double d[3];  // double, not float: float rounding (6e-8) would swamp 1 - cos(1e-4 rad)
       decode_oct32(code, d);
       double dot = (d[0] * x + d[1] * y + d[2] * z) / len;
       if (dot > best_dot) {

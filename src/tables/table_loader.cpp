@@ -1,10 +1,10 @@
 #include "table_loader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <iterator>
 
 namespace sbn {
 
@@ -85,7 +85,7 @@ uint64_t fnv1a64(const void* data, size_t size) {
   return h;
 }
 
-void decode_oct32(uint32_t code, float out[3]) {
+void decode_oct32(uint32_t code, double out[3]) {
   // int16 snorm; -32768 is clamped like a GPU snorm unpack does.
   double x = std::fmax(double(int16_t(uint16_t(code & 0xffffu))) / 32767.0, -1.0);
   double y = std::fmax(double(int16_t(uint16_t(code >> 16))) / 32767.0, -1.0);
@@ -97,9 +97,15 @@ void decode_oct32(uint32_t code, float out[3]) {
     y = fy;
   }
   double len = std::sqrt(x * x + y * y + z * z);
-  out[0] = float(x / len);
-  out[1] = float(y / len);
-  out[2] = float(z / len);
+  out[0] = x / len;
+  out[1] = y / len;
+  out[2] = z / len;
+}
+
+void decode_oct32(uint32_t code, float out[3]) {
+  double d[3];
+  decode_oct32(code, d);
+  for (int k = 0; k < 3; ++k) out[k] = float(d[k]);
 }
 
 TableLoad parse_table(const void* data, size_t size) {
@@ -170,8 +176,22 @@ TableLoad parse_table(const void* data, size_t size) {
 TableLoad load_table(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return fail(TableError::CannotOpen, "cannot open file");
-  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return fail(TableError::CannotOpen, "read error");
+  // Chunked read() (not istreambuf_iterator, which throws on a directory), stopping one
+  // byte past the largest possible table so a huge file is not read whole.
+  const size_t limit = kTableHeaderBytes + size_t(kTableMaxN) * 12 + 1;
+  std::vector<char> bytes;
+  while (in && bytes.size() < limit) {
+    size_t at = bytes.size();
+    bytes.resize(std::min(limit, at + (size_t(1) << 16)));
+    in.read(bytes.data() + at, std::streamsize(bytes.size() - at));
+    bytes.resize(at + size_t(in.gcount()));
+  }
+  if (in.bad()) return fail(TableError::CannotOpen, "cannot read file (a directory?)");
+  if (bytes.size() >= limit) {
+    TableLoad r = parse_table(bytes.data(), kTableHeaderBytes);
+    if (r.error == TableError::BadMagic) return r;
+    return fail(TableError::TrailingBytes, "file is larger than any table (" + std::to_string(limit - 1) + " bytes)");
+  }
   return parse_table(bytes.data(), bytes.size());
 }
 

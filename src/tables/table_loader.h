@@ -70,7 +70,8 @@ TableLoad load_table(const std::string& path);
 // 64-bit FNV-1a (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
 uint64_t fnv1a64(const void* data, size_t size);
 
-// Decodes one oct32 code to a unit vector (double arithmetic, rounded to float once).
+// Decodes one oct32 code to a unit vector in double; the float version rounds that once.
+void decode_oct32(uint32_t code, double out[3]);
 void decode_oct32(uint32_t code, float out[3]);
 
 }  // namespace sbn

@@ -8,5 +8,5 @@ set_tests_properties(baker.sbn_bake_cli PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}"
 
 # The committed tables: every one verifies against its manifest (SHA-256, loader, header
 # floats equal to the .bin's bit for bit).
-add_test(NAME baker.committed_tables_verify
+add_test(NAME baker.committed_set_verifies
          COMMAND $<TARGET_FILE:sbn-table> verify ${PROJECT_SOURCE_DIR}/tables/manifest.json)

@@ -1,0 +1,89 @@
+// sbn-table: checks baked tables and prints their points. Links no Vulkan.
+#include <cstdio>
+#include <string>
+
+#include "cli/args.h"
+#include "tables/manifest.h"
+#include "tables/table_loader.h"
+
+namespace {
+
+const char* kHelp =
+    "usage: sbn-table verify FILE...\n"
+    "       sbn-table dump FILE\n"
+    "\n"
+    "verify  checks each FILE: a .bin table (magic, version, endianness, sizes, checksums,\n"
+    "        unit vectors) or a manifest.json (every listed .bin and .h exists, has the\n"
+    "        listed SHA-256, the .bin loads, and the header's N, CHECKSUM and points match\n"
+    "        it). Prints 'FILE: ok ...' per good file and 'sbn-table: FILE: problem' per\n"
+    "        problem; exit code 0 if all are good, 2 otherwise.\n"
+    "dump    prints one 'x y z' line per point of a .bin (9 significant digits).\n"
+    "\n"
+    "Exit codes: 0 ok, 2 bad usage or bad input.\n";
+
+bool is_manifest(const std::string& path) {
+  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+}
+
+// One line per problem; returns whether the file is good.
+bool verify(const std::string& path) {
+  if (is_manifest(path)) {
+    std::vector<std::string> problems = sbn::verify_manifest(path);
+    for (const std::string& p : problems) std::fprintf(stderr, "sbn-table: %s: %s\n", path.c_str(), p.c_str());
+    if (problems.empty()) {
+      size_t count = sbn::read_manifest(path).tables.size();
+      std::printf("%s: ok (%zu tables)\n", path.c_str(), count);
+    }
+    return problems.empty();
+  }
+  sbn::TableLoad load = sbn::load_table(path);
+  if (!load.ok()) {
+    std::fprintf(stderr, "sbn-table: %s: %s\n", path.c_str(), load.message.c_str());
+    return false;
+  }
+  const sbn::LoadedTable& t = load.table;
+  std::printf("%s: ok (N=%u, %s, checksum 0x%016llx)\n", path.c_str(), t.n,
+              t.encoding == sbn::Encoding::Oct32 ? "oct32" : "float32", static_cast<unsigned long long>(t.checksum));
+  return true;
+}
+
+int dump(const std::string& path) {
+  sbn::TableLoad load = sbn::load_table(path);
+  if (!load.ok()) throw sbn::UsageError(path + ": " + load.message);
+  const std::vector<float>& v = load.table.xyz;
+  for (size_t i = 0; i + 2 < v.size(); i += 3) std::printf("%.9g %.9g %.9g\n", v[i], v[i + 1], v[i + 2]);
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  sbn::Args args(argc, argv, {}, {"help"});
+  if (args.has("help")) {
+    std::printf("%s", kHelp);
+    return 0;
+  }
+  const std::vector<std::string>& pos = args.positional();
+  if (pos.empty()) throw sbn::UsageError("missing command: verify or dump (see --help)");
+  const std::string& command = pos[0];
+  if (command == "verify") {
+    if (pos.size() < 2) throw sbn::UsageError("verify needs at least one FILE");
+    bool all_good = true;
+    for (size_t i = 1; i < pos.size(); ++i) all_good = verify(pos[i]) && all_good;
+    return all_good ? 0 : 2;
+  }
+  if (command == "dump") {
+    if (pos.size() != 2) throw sbn::UsageError("dump takes exactly one FILE");
+    return dump(pos[1]);
+  }
+  throw sbn::UsageError("unknown command '" + command + "' (expected verify or dump)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sbn-table: %s\n", e.what());
+    return 2;
+  }
+}

@@ -1,0 +1,89 @@
+#pragma once
+// Shared helpers for the table tests: a deterministic test table, scratch directories,
+// and running external tools (compilers, glslangValidator, sbn-table).
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "tables/table.h"
+
+namespace sbn::test {
+
+// Spherical Fibonacci points, rounded to float: a valid table of any size, no RNG needed.
+inline Table fibonacci_table(uint32_t n, Encoding encoding = Encoding::Float32) {
+  Table t;
+  t.n = n;
+  t.qs = 105.25;
+  t.energy = 0.0140101234567;
+  t.law = "inverse-square";
+  t.encoding = encoding;
+  const double golden = (1.0 + std::sqrt(5.0)) / 2.0, pi = 3.14159265358979323846;
+  for (uint32_t i = 0; i < n; ++i) {
+    double z = 1.0 - (2.0 * i + 1.0) / n, r = std::sqrt(1.0 - z * z), phi = 2.0 * pi * i / golden;
+    t.xyz.insert(t.xyz.end(), {float(r * std::cos(phi)), float(r * std::sin(phi)), float(z)});
+  }
+  return t;
+}
+
+// A fresh empty directory named after the running test, removed afterwards unless the
+// test failed (then it is kept for inspection).
+class ScratchDir {
+ public:
+  ScratchDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    path_ = std::filesystem::temp_directory_path() / ("sbn-tables-" + std::string(info->test_suite_name()) + "-" +
+                                                      info->name() + "-" + std::to_string(getpid()));
+    std::filesystem::remove_all(path_);
+    std::filesystem::create_directories(path_);
+  }
+  ScratchDir(ScratchDir&& other) noexcept : path_(std::move(other.path_)) { other.path_.clear(); }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  ~ScratchDir() {
+    if (!path_.empty() && !::testing::Test::HasFailure()) std::filesystem::remove_all(path_);
+  }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  std::string string() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+inline ScratchDir scratch_dir() { return ScratchDir(); }
+
+inline void write_text(const std::filesystem::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+inline std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Runs a shell command; returns its exit code, stdout+stderr in *output.
+inline int run_command(const std::string& command, std::string* output = nullptr) {
+  FILE* p = popen((command + " 2>&1").c_str(), "r");
+  if (!p) return -1;
+  std::string text;
+  char buf[4096];
+  while (size_t got = fread(buf, 1, sizeof buf, p)) text.append(buf, got);
+  int status = pclose(p);
+  if (output) *output = text;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+inline uint32_t bits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
+
+}  // namespace sbn::test

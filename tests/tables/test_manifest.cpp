@@ -1,0 +1,113 @@
+// Manifest: deterministic output, read-back, and verification that catches tampering.
+#include <gtest/gtest.h>
+
+#include "table_fixtures.h"
+#include "tables/manifest.h"
+#include "tables/sha256.h"
+
+namespace sbn::test {
+namespace {
+
+const BakeOptions kOptions = {"sbn-bake --out tables", "sbn-bake 0.1.0"};
+
+std::vector<BakedTable> sample_set() {
+  BakedTable a{fibonacci_table(128)}, b{fibonacci_table(64, Encoding::Oct32)};
+  a.tuning = {{"candidates", {100.0, 110.5}}, {"iterations", 4000}, {"seconds", 1.25}, {"device", "llvmpipe"}};
+  return {a, b};
+}
+
+ScratchDir baked() {
+  auto dir = scratch_dir();
+  write_table_set(dir.string(), sample_set(), kOptions);
+  return dir;
+}
+
+TEST(Manifest, IdenticalInputsGiveIdenticalBytes) {
+  auto first = render_table_set(sample_set(), kOptions);
+  auto second = render_table_set(sample_set(), kOptions);
+  EXPECT_EQ(first, second);
+  std::vector<BakedTable> reversed = sample_set();
+  std::swap(reversed[0], reversed[1]);
+  EXPECT_EQ(first, render_table_set(reversed, kOptions));  // sorted by N, not by input order
+  EXPECT_EQ(first.size(), 6u);                              // 2 x (.bin, .h), index, manifest
+}
+
+TEST(Manifest, WritesFilesThatMatchTheRendering) {
+  auto dir = baked();
+  for (const auto& [name, bytes] : render_table_set(sample_set(), kOptions)) EXPECT_EQ(read_text(dir / name), bytes) << name;
+}
+
+TEST(Manifest, ReadBackHasEveryField) {
+  auto dir = baked();
+  Manifest m = read_manifest((dir / "manifest.json").string());
+  ASSERT_EQ(m.tables.size(), 2u);
+  const ManifestEntry& e = m.tables[1];
+  EXPECT_EQ(e.name, "sbn_0128");
+  EXPECT_EQ(e.n, 128u);
+  EXPECT_EQ(e.law, "inverse-square");
+  EXPECT_EQ(e.encoding, "float32");
+  EXPECT_EQ(e.qs, 105.25);
+  EXPECT_EQ(e.energy, 0.0140101234567);
+  EXPECT_DOUBLE_EQ(e.energy_ratio, 0.0140101234567 / (0.8936 * std::pow(128.0, -0.75)));
+  EXPECT_EQ(e.bin, "sbn_0128.bin");
+  EXPECT_EQ(e.bin_sha256, sha256_hex(read_text(dir / "sbn_0128.bin")));
+  EXPECT_EQ(e.header, "sbn_0128.h");
+  EXPECT_EQ(e.command, kOptions.command);
+  EXPECT_EQ(e.tool_version, kOptions.tool_version);
+  EXPECT_EQ(e.tuning.at("iterations"), 4000);
+  EXPECT_EQ(m.tables[0].encoding, "oct32");
+  EXPECT_EQ(m.index_header, "sbn_tables.h");
+}
+
+TEST(Manifest, VerifyPassesOnAFreshSet) {
+  auto dir = baked();
+  EXPECT_EQ(verify_manifest((dir / "manifest.json").string()), std::vector<std::string>{});
+  EXPECT_TRUE(table_set_is_current(dir.string()));
+}
+
+TEST(Manifest, VerifyCatchesModifiedBin) {
+  auto dir = baked();
+  std::string bin = read_text(dir / "sbn_0128.bin");
+  bin[60] ^= 1;
+  write_text(dir / "sbn_0128.bin", bin);
+  auto problems = verify_manifest((dir / "manifest.json").string());
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].rfind("sbn_0128.bin: sha256 mismatch: manifest says ", 0), 0u) << problems[0];
+  EXPECT_EQ(problems[1].rfind("sbn_0128.bin: checksum mismatch: stored 0x", 0), 0u) << problems[1];
+  EXPECT_FALSE(table_set_is_current(dir.string()));
+}
+
+TEST(Manifest, VerifyCatchesHeaderThatDisagreesWithBin) {
+  auto dir = baked();
+  std::string h = read_text(dir / "sbn_0128.h");
+  size_t at = h.find("\n  SBN_TABLE_POINT(") + 19;  // x of the first point
+  h.replace(at, h.find(',', at) - at, "0.5");
+  write_text(dir / "sbn_0128.h", h);
+  auto problems = verify_manifest((dir / "manifest.json").string());
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].rfind("sbn_0128.h: sha256 mismatch", 0), 0u) << problems[0];
+  EXPECT_EQ(problems[1], "sbn_0128.h: points differ from sbn_0128.bin");
+}
+
+TEST(Manifest, VerifyCatchesMissingFiles) {
+  auto dir = baked();
+  std::filesystem::remove(dir / "sbn_0064.bin");
+  std::filesystem::remove(dir / "sbn_tables.h");
+  auto problems = verify_manifest((dir / "manifest.json").string());
+  EXPECT_EQ(problems, (std::vector<std::string>{"sbn_0064.bin: missing or unreadable", "sbn_tables.h: missing or unreadable"}));
+  std::filesystem::remove(dir / "manifest.json");
+  EXPECT_FALSE(table_set_is_current(dir.string()));
+}
+
+TEST(Manifest, RejectsDuplicateNamesAndPathsInFileNames) {
+  std::vector<BakedTable> twice = {{fibonacci_table(64)}, {fibonacci_table(64)}};
+  EXPECT_THROW(render_table_set(twice, kOptions), std::invalid_argument);
+  auto dir = baked();
+  std::string m = read_text(dir / "manifest.json");
+  m.replace(m.find("\"sbn_0128.bin\""), 14, "\"../x.bin\"");
+  write_text(dir / "manifest.json", m);
+  EXPECT_THROW(read_manifest((dir / "manifest.json").string()), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace sbn::test
