@@ -16,17 +16,42 @@ namespace {
 constexpr double kPi = 3.141592653589793238;
 constexpr double kBound = 1e4;  // half-width of the starting square in the gnomonic plane
 
-using Poly = std::vector<glm::dvec2>;
+struct Line {  // a.y <= b
+  glm::dvec2 a;
+  double b;
+};
 
-// Keeps the part of the convex polygon with a.y <= b (Sutherland-Hodgman, one edge).
-void clip(Poly& poly, Poly& out, glm::dvec2 a, double b) {
+// A convex polygon as its vertices, each with the line of the edge leaving it. Vertices are
+// always solved from two lines, never interpolated along an edge: interpolating from the
+// 1e4-sized starting square would cost ~4 digits.
+struct Vertex {
+  glm::dvec2 y;
+  Line out;
+};
+using Poly = std::vector<Vertex>;
+
+// Where the edge p->q (on line l) crosses line m; dp, dq: signed distances of p, q from m.
+glm::dvec2 meet(const Vertex& p, const Vertex& q, const Line& m, double dp, double dq) {
+  const Line& l = p.out;
+  double det = l.a.x * m.a.y - l.a.y * m.a.x;
+  if (std::fabs(det) > 1e-9 * glm::length(l.a) * glm::length(m.a))
+    return {(l.b * m.a.y - m.b * l.a.y) / det, (l.a.x * m.b - m.a.x * l.b) / det};
+  return p.y + (q.y - p.y) * (dp / (dp - dq));  // nearly parallel: interpolation is the better-posed one
+}
+
+// Keeps the part with c.a.y <= c.b (Sutherland-Hodgman for one line).
+void clip(Poly& poly, Poly& out, const Line& c) {
   out.clear();
   const size_t m = poly.size();
   for (size_t k = 0; k < m; ++k) {
-    const glm::dvec2 &p = poly[k], &q = poly[(k + 1) % m];
-    double dp = a.x * p.x + a.y * p.y - b, dq = a.x * q.x + a.y * q.y - b;
-    if (dp <= 0) out.push_back(p);
-    if ((dp < 0 && dq > 0) || (dp > 0 && dq < 0)) out.push_back(p + (q - p) * (dp / (dp - dq)));
+    const Vertex &p = poly[k], &q = poly[(k + 1) % m];
+    double dp = glm::dot(c.a, p.y) - c.b, dq = glm::dot(c.a, q.y) - c.b;
+    if (dp <= 0) {
+      out.push_back({p.y, dq > 0 && dp == 0 ? c : p.out});  // on the clip line and leaving: follow it
+      if (dp < 0 && dq > 0) out.push_back({meet(p, q, c, dp, dq), c});
+    } else if (dq < 0) {
+      out.push_back({meet(p, q, c, dp, dq), p.out});
+    }
   }
   poly.swap(out);
 }
@@ -44,16 +69,20 @@ Cell voronoi_cell(const Points& pts, const PointGrid& grid, uint32_t i, double r
   glm::dvec3 helper = std::fabs(p.x) < 0.6 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
   glm::dvec3 e1 = glm::normalize(glm::cross(p, helper)), e2 = glm::cross(p, e1);
   for (;;) {
-    poly = {{-kBound, -kBound}, {kBound, -kBound}, {kBound, kBound}, {-kBound, kBound}};
+    poly = {{{-kBound, -kBound}, {{0, -1}, kBound}},  // counter-clockwise; each vertex's outgoing edge
+            {{kBound, -kBound}, {{1, 0}, kBound}},
+            {{kBound, kBound}, {{0, 1}, kBound}},
+            {{-kBound, kBound}, {{-1, 0}, kBound}}};
     grid.for_each_within(p, rho, [&](uint32_t j) {
       glm::dvec3 d = p - pts[j];
       double b = 0.5 * (d.x * d.x + d.y * d.y + d.z * d.z);  // 1 - p.q without cancellation
       if (b == 0.0 || poly.empty()) return;  // p itself, or a coincident point
-      clip(poly, tmp, {glm::dot(pts[j], e1), glm::dot(pts[j], e2)}, b);
+      clip(poly, tmp, {{glm::dot(pts[j], e1), glm::dot(pts[j], e2)}, b});
     });
     Cell c{0.0, p, true};
     double r2 = 0.0;
-    for (const auto& y : poly) {
+    for (const auto& v : poly) {
+      const glm::dvec2 y = v.y;
       if (std::max(std::fabs(y.x), std::fabs(y.y)) >= kBound * (1 - 1e-12)) c.bounded = false;
       double yy = y.x * y.x + y.y * y.y;
       if (yy > r2) r2 = yy, c.vertex = glm::normalize(p + y.x * e1 + y.y * e2);
@@ -111,6 +140,9 @@ Covering covering_radius_probe(const Points& points, uint32_t probes) {
   return c;
 }
 
-double mesh_ratio(double covering_radius, double separation) { return covering_radius / (separation / 2.0); }
+double mesh_ratio(double covering_radius, double separation) {
+  if (!std::isfinite(separation)) return std::numeric_limits<double>::quiet_NaN();  // N < 2: no pairs
+  return covering_radius / (separation / 2.0);  // coincident points: +infinity
+}
 
 }  // namespace sbn

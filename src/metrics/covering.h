@@ -26,7 +26,8 @@ Covering covering_radius(const Points& points);
 // points. Its deficit is at most the probe set's own covering radius (~sqrt(4.4 / probes)).
 Covering covering_radius_probe(const Points& points, uint32_t probes);
 
-// Mesh ratio: covering radius / (separation / 2); >= 1 for every set, ~1.15 for hexagonal-like.
+// Mesh ratio: covering radius / (separation / 2); >= 1 for every set, 2/sqrt(3) ~ 1.155 for a
+// hexagonal lattice. NaN when the separation is infinite (N < 2), +infinity for coincident points.
 double mesh_ratio(double covering_radius, double separation);
 
 }  // namespace sbn
