@@ -16,8 +16,11 @@ target_link_libraries(sbn_device PUBLIC Vulkan::Vulkan)
 add_library(sbn_simulation STATIC simulation/params.cpp simulation/cpu_twin.cpp simulation/gpu_simulation.cpp)
 target_link_libraries(sbn_simulation PUBLIC sbn_device sbn_sets PRIVATE sbn_shaders OpenMP::OpenMP_CXX)
 
-add_library(sbn_cli STATIC cli/args.cpp cli/device_options.cpp)
-target_link_libraries(sbn_cli PUBLIC sbn_device)
+# Argument parsing alone (no Vulkan), and the device options on top of it.
+add_library(sbn_args STATIC cli/args.cpp)
+target_include_directories(sbn_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(sbn_cli STATIC cli/device_options.cpp)
+target_link_libraries(sbn_cli PUBLIC sbn_args sbn_device)
 
 # Parts with their own build files (each a library, its tools, nothing Vulkan unless stated).
 include(${CMAKE_CURRENT_SOURCE_DIR}/sets/peers.cmake OPTIONAL)

@@ -12,7 +12,6 @@ add_library(sbn_quality STATIC
             ${CMAKE_CURRENT_LIST_DIR}/quality.cpp)
 target_link_libraries(sbn_quality PUBLIC sbn_metrics PRIVATE OpenMP::OpenMP_CXX)
 
-# args.cpp is compiled in directly: sbn_cli would bring Vulkan along.
 find_package(nlohmann_json REQUIRED)
-add_executable(sbn-eval ${CMAKE_CURRENT_LIST_DIR}/../cli/sbn_eval.cpp ${CMAKE_CURRENT_LIST_DIR}/../cli/args.cpp)
-target_link_libraries(sbn-eval PRIVATE sbn_quality nlohmann_json::nlohmann_json)
+add_executable(sbn-eval ${CMAKE_CURRENT_LIST_DIR}/../cli/sbn_eval.cpp)
+target_link_libraries(sbn-eval PRIVATE sbn_quality sbn_args nlohmann_json::nlohmann_json)

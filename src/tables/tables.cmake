@@ -9,6 +9,5 @@ add_library(sbn_tables STATIC
 target_include_directories(sbn_tables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sbn_tables PUBLIC sbn_util nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
 
-# args.cpp is compiled in directly: sbn_cli would bring sbn_device and Vulkan along.
-add_executable(sbn-table cli/sbn_table.cpp cli/args.cpp)
-target_link_libraries(sbn-table PRIVATE sbn_tables)
+add_executable(sbn-table cli/sbn_table.cpp)
+target_link_libraries(sbn-table PRIVATE sbn_tables sbn_args)
