@@ -98,6 +98,8 @@ int bake(int argc, char** argv) {
                                   {"candidates_per_start", settings.steps_per_start},
                                   {"random_start_max_n", settings.random_start_max_n},
                                   {"seed", settings.seed},
+                                  {"extra_seeds", settings.extra_seeds},
+                                  {"extra_seeds_max_n", settings.extra_seeds_max_n},
                                   {"device", device.name()},
                                   {"tool_version", kVersion}};
 

@@ -22,6 +22,8 @@ struct TuneSettings {
   uint32_t steps_per_start = 4;      // qs candidates per start
   uint32_t random_start_max_n = 1024;  // random starts (seeded) only up to this N: they cost more iterations
   uint64_t seed = 1;
+  uint32_t extra_seeds = 8;          // further random starts (seeds seed+1..), at the best qs so far
+  uint32_t extra_seeds_max_n = 512;  // ... only up to this N
 };
 
 struct Candidate {
