@@ -26,6 +26,7 @@ target_link_libraries(sbn_cli PUBLIC sbn_args sbn_device)
 include(${CMAKE_CURRENT_SOURCE_DIR}/sets/peers.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/metrics/quality.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/tables/tables.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake OPTIONAL)
 
 add_executable(sbn-gen cli/sbn_gen.cpp)
 target_link_libraries(sbn-gen PRIVATE sbn_cli sbn_simulation sbn_metrics sbn_peers)

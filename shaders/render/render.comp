@@ -1,0 +1,246 @@
+#version 450
+// QMC environment lighting, one invocation per pixel (docs/rendering.md):
+//   L = albedo / pi * (4 pi / N) * sum_k Lenv(w_k) V(p, w_k) max(0, n . w_k)
+// over the N directions of one baked table. "render_table.h" is a small per-variant
+// wrapper that #includes the generated table header (sbn_0064.h, fibonacci_0032.h, ...)
+// and names its macros RT_N, RT_POINT(i), RT_IN_BUFFER, RT_BUFFER_DECL.
+#extension GL_GOOGLE_include_directive : require
+
+#include "render_table.h"
+
+layout(local_size_x = 64) in;  // an 8 x 8 pixel tile per workgroup
+
+// Specialization constants, chosen from the scene (src/render/features.h).
+layout(constant_id = 0) const bool OCCLUSION = true;  // trace visibility rays
+layout(constant_id = 1) const bool TEXTURES = true;   // fetch base colour textures
+layout(constant_id = 2) const bool ROTATE = false;    // seeded random rotation of the set (per pixel or global)
+layout(constant_id = 3) const uint STACK_SIZE = 64;   // BVH traversal stack (BVH depth + 1)
+
+layout(push_constant) uniform Push {
+  vec4 eye;      // camera position; w: ray offset along the geometric normal
+  vec4 forward;  // unit view direction; w: environment intensity scale
+  vec4 right;    // camera right * tan(fov / 2) * aspect
+  vec4 up;       // camera up * tan(fov / 2)
+  uvec4 size;    // image width, height; environment width, height
+  uvec4 range;   // samples [x, y) of this dispatch; z: rotation seed;
+                 // w: bit 0 = first dispatch, bit 1 = one rotation for the whole image
+} pc;
+
+layout(std430, binding = 0) buffer Pixels { vec4 pixels[]; };        // rgb accumulates; a = 1 on a hit
+layout(std430, binding = 1) readonly buffer Nodes { vec4 nodes[]; };  // 2 per BVH node
+layout(std430, binding = 2) readonly buffer Tris { vec4 tris[]; };    // v0 (w: material), e1, e2
+layout(std430, binding = 3) readonly buffer Attrs { vec4 attrs[]; };  // n0+u0, n1+v0, n2+u1, (v1, u2, v2, 0)
+layout(std430, binding = 4) readonly buffer Materials { vec4 materials[]; };  // colour; (offset, w, h, flags)
+layout(std430, binding = 5) readonly buffer Texels { uint texels[]; };        // RGBA8, sRGB
+layout(std430, binding = 6) readonly buffer Env { vec4 env_texels[]; };       // linear RGB, top row first
+#if RT_IN_BUFFER
+layout(std430, binding = 7) RT_BUFFER_DECL;  // the .bin payload of the table
+#endif
+layout(std430, binding = 8) buffer Stats { uint stats[]; };  // [0] visibility rays, [1] texture fetches
+
+#include "render_common.glsl"
+
+const uint kNone = 0xffffffffu;
+
+vec3 env(vec3 d) { return env_lookup(d, pc.size.z, pc.size.w) * pc.forward.w; }
+
+// Slab test; returns the entry distance or -1 when the box is missed within [0, t_max].
+float box_entry(uint node, vec3 o, vec3 inv, float t_max) {
+  vec3 a = (nodes[2u * node].xyz - o) * inv, b = (nodes[2u * node + 1u].xyz - o) * inv;
+  vec3 lo = min(a, b), hi = max(a, b);
+  float enter = max(max(lo.x, lo.y), max(lo.z, 0.0));
+  float leave = min(min(hi.x, hi.y), min(hi.z, t_max));
+  return enter <= leave ? enter : -1.0;
+}
+
+// Moller-Trumbore, both faces. Returns t in (t_min, t_max) or -1; barycentrics in bc.
+float triangle_hit(uint tri, vec3 o, vec3 d, float t_min, float t_max, out vec2 bc) {
+  vec3 p0 = tris[3u * tri].xyz, e1 = tris[3u * tri + 1u].xyz, e2 = tris[3u * tri + 2u].xyz;
+  vec3 pv = cross(d, e2);
+  float det = dot(e1, pv);
+  bc = vec2(0.0);
+  if (det == 0.0) return -1.0;
+  float inv = 1.0 / det;
+  vec3 tv = o - p0;
+  float b1 = dot(tv, pv) * inv;
+  if (b1 < 0.0 || b1 > 1.0) return -1.0;
+  vec3 qv = cross(tv, e1);
+  float b2 = dot(d, qv) * inv;
+  if (b2 < 0.0 || b1 + b2 > 1.0) return -1.0;
+  float t = dot(e2, qv) * inv;
+  bc = vec2(b1, b2);
+  return (t > t_min && t < t_max) ? t : -1.0;
+}
+
+vec3 safe_inverse(vec3 d) {
+  return 1.0 / mix(d, vec3(1e-30), equal(d, vec3(0.0)));
+}
+
+// Closest hit along o + t d, t in (0, t_max): returns the triangle or kNone.
+uint closest_hit(vec3 o, vec3 d, float t_max, out float t_hit, out vec2 bc_hit) {
+  vec3 inv = safe_inverse(d);
+  uint stack[STACK_SIZE];
+  uint sp = 0u;
+  uint found = kNone;
+  t_hit = t_max;
+  bc_hit = vec2(0.0);
+  uint node = 0u;
+  if (box_entry(0u, o, inv, t_hit) < 0.0) return kNone;
+  while (true) {
+    uint index = floatBitsToUint(nodes[2u * node].w), count = floatBitsToUint(nodes[2u * node + 1u].w);
+    bool descend = false;
+    if (count > 0u) {
+      for (uint k = 0u; k < count; ++k) {
+        vec2 bc;
+        float t = triangle_hit(index + k, o, d, 0.0, t_hit, bc);
+        if (t > 0.0) {
+          t_hit = t;
+          bc_hit = bc;
+          found = index + k;
+        }
+      }
+    } else {
+      float tl = box_entry(node + 1u, o, inv, t_hit), tr = box_entry(index, o, inv, t_hit);
+      if (tl >= 0.0 && tr >= 0.0) {
+        bool left_first = tl <= tr;
+        if (sp < STACK_SIZE) stack[sp++] = left_first ? index : node + 1u;
+        node = left_first ? node + 1u : index;
+        descend = true;
+      } else if (tl >= 0.0 || tr >= 0.0) {
+        node = tl >= 0.0 ? node + 1u : index;
+        descend = true;
+      }
+    }
+    if (descend) continue;
+    // Pop the next subtree that can still hold a closer hit.
+    bool next = false;
+    while (sp > 0u && !next) {
+      node = stack[--sp];
+      next = box_entry(node, o, inv, t_hit) >= 0.0;
+    }
+    if (!next) break;
+  }
+  return found;
+}
+
+// Any hit along o + t d, t > 0: the visibility test.
+bool occluded(vec3 o, vec3 d) {
+  vec3 inv = safe_inverse(d);
+  const float far = 3.0e38;
+  uint stack[STACK_SIZE];
+  uint sp = 0u;
+  uint node = 0u;
+  if (box_entry(0u, o, inv, far) < 0.0) return false;
+  while (true) {
+    uint index = floatBitsToUint(nodes[2u * node].w), count = floatBitsToUint(nodes[2u * node + 1u].w);
+    if (count > 0u) {
+      for (uint k = 0u; k < count; ++k) {
+        vec2 bc;
+        if (triangle_hit(index + k, o, d, 0.0, far, bc) > 0.0) return true;
+      }
+    } else {
+      bool l = box_entry(node + 1u, o, inv, far) >= 0.0, r = box_entry(index, o, inv, far) >= 0.0;
+      if (l && r) {
+        if (sp < STACK_SIZE) stack[sp++] = index;
+        node = node + 1u;
+        continue;
+      }
+      if (l || r) {
+        node = l ? node + 1u : index;
+        continue;
+      }
+    }
+    if (sp == 0u) break;
+    node = stack[--sp];
+  }
+  return false;
+}
+
+// Bilinear base colour texel (linear RGB), sRGB decoded before filtering.
+vec3 texture_colour(uvec4 tex, vec2 uv) {
+  uint w = tex.y, h = tex.z;
+  vec2 p = uv * vec2(w, h) - 0.5;
+  vec2 f = p - floor(p);
+  ivec2 i0 = ivec2(floor(p));
+  vec3 c = vec3(0.0);
+  for (int k = 0; k < 4; ++k) {
+    ivec2 q = i0 + ivec2(k & 1, k >> 1);
+    int x = (tex.w & 2u) != 0u ? clamp(q.x, 0, int(w) - 1) : q.x - int(w) * int(floor(float(q.x) / float(w)));
+    int y = (tex.w & 4u) != 0u ? clamp(q.y, 0, int(h) - 1) : q.y - int(h) * int(floor(float(q.y) / float(h)));
+    x = clamp(x, 0, int(w) - 1);
+    y = clamp(y, 0, int(h) - 1);
+    vec3 t = srgb_to_linear(unpackUnorm4x8(texels[tex.x + uint(y) * w + uint(x)]).rgb);
+    float wx = (k & 1) != 0 ? f.x : 1.0 - f.x, wy = (k >> 1) != 0 ? f.y : 1.0 - f.y;
+    c += wx * wy * t;
+  }
+  return c;
+}
+
+void main() {
+  const uint W = pc.size.x, H = pc.size.y;
+  const uint tiles_x = (W + 7u) / 8u;
+  const uint l = gl_LocalInvocationID.x;
+  const uvec2 pix = uvec2(gl_WorkGroupID.x % tiles_x, gl_WorkGroupID.x / tiles_x) * 8u + uvec2(l % 8u, l / 8u);
+  if (pix.x >= W || pix.y >= H) return;
+  const uint pixel = pix.y * W + pix.x;
+  const bool first = (pc.range.w & 1u) != 0u;
+
+  vec2 ndc = (vec2(pix) + 0.5) / vec2(W, H) * 2.0 - 1.0;
+  vec3 dir = normalize(pc.forward.xyz + ndc.x * pc.right.xyz - ndc.y * pc.up.xyz);
+  vec3 eye = pc.eye.xyz;
+  float t;
+  vec2 bc;
+  uint tri = closest_hit(eye, dir, 3.0e38, t, bc);
+
+  vec3 L = vec3(0.0);
+  float alpha = 0.0;
+  uint visibility_rays = 0u, fetches = 0u;
+  if (tri == kNone) {
+    if (first) L = env(dir);  // the background, added once
+  } else {
+    alpha = 1.0;
+    vec4 v0 = tris[3u * tri];
+    vec3 e1 = tris[3u * tri + 1u].xyz, e2 = tris[3u * tri + 2u].xyz;
+    vec3 p = v0.xyz + bc.x * e1 + bc.y * e2;
+    vec3 ng = normalize(cross(e1, e2));
+    vec4 a0 = attrs[4u * tri], a1 = attrs[4u * tri + 1u], a2 = attrs[4u * tri + 2u], a3 = attrs[4u * tri + 3u];
+    float b0 = 1.0 - bc.x - bc.y;
+    vec3 n = normalize(b0 * a0.xyz + bc.x * a1.xyz + bc.y * a2.xyz);
+    if (dot(ng, dir) > 0.0) {  // the back side: both normals face the viewer
+      ng = -ng;
+      n = -n;
+    }
+    uint material = floatBitsToUint(v0.w);
+    vec3 albedo = materials[2u * material].rgb;
+    if (TEXTURES) {
+      uvec4 tex = floatBitsToUint(materials[2u * material + 1u]);
+      if ((tex.w & 1u) != 0u) {
+        vec2 uv = b0 * vec2(a0.w, a1.w) + bc.x * vec2(a2.w, a3.x) + bc.y * a3.yz;
+        albedo *= texture_colour(tex, uv);
+        fetches = 1u;
+      }
+    }
+    vec3 origin = p + ng * pc.eye.w;
+    mat3 R = mat3(1.0);
+    if (ROTATE) R = random_rotation((pc.range.w & 2u) != 0u ? 0xffffffffu : pixel, pc.range.z);
+    vec3 sum = vec3(0.0);
+    for (uint k = pc.range.x; k < pc.range.y; ++k) {
+      vec3 w = RT_POINT(k);
+      if (ROTATE) w = R * w;
+      float c = dot(n, w);
+      // Directions below the geometric surface are blocked by the surface itself.
+      if (c <= 0.0 || dot(ng, w) <= 0.0) continue;
+      if (OCCLUSION) {
+        ++visibility_rays;
+        if (occluded(origin, w)) continue;
+      }
+      sum += env(w) * c;
+    }
+    // albedo / pi * (4 pi / N) = albedo * 4 / N
+    L = albedo * (4.0 / float(RT_N)) * sum;
+  }
+  vec4 previous = first ? vec4(0.0) : pixels[pixel];
+  pixels[pixel] = vec4(previous.rgb + L, alpha);
+  if (visibility_rays > 0u) atomicAdd(stats[0], visibility_rays);
+  if (fetches > 0u) atomicAdd(stats[1], fetches);
+}

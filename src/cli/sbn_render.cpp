@@ -1,0 +1,107 @@
+// sbn-render: renders a glTF scene lit by an equirectangular environment map with N
+// directions of one baked point set (QMC, docs/rendering.md). Writes PREFIX.exr (linear)
+// and PREFIX.png (tone-mapped).
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+#include "cli/args.h"
+#include "cli/device_options.h"
+#include "render/gltf.h"
+#include "render/image.h"
+#include "render/renderer.h"
+#include "render/variants.h"
+
+namespace {
+
+const char* kHelp =
+    "usage: sbn-render --scene S.gltf|S.glb --env E.exr --out PREFIX [options]\n"
+    "\n"
+    "Renders L = albedo/pi * (4 pi/N) * sum_k Lenv(w_k) V(p, w_k) max(0, n.w_k) per pixel over\n"
+    "the N directions of a baked table, and writes PREFIX.exr (linear RGB float) and\n"
+    "PREFIX.png (tone-mapped). Prints one summary line.\n"
+    "\n"
+    "  --samples N          directions: a size the build made tables for (default 32)\n"
+    "  --set S              sbn (default), fibonacci, hammersley, sobol, lp, random\n"
+    "  --reference          the reference: 8192 spherical Fibonacci directions\n"
+    "  --width W --height H image size (default 256 x 256)\n"
+    "  --rotate             rotate the set randomly per pixel (seeded, reproducible)\n"
+    "  --global-rotation    rotate the set by one random rotation for the whole image\n"
+    "  --seed S             rotation seed (default 1)\n"
+    "  --env-intensity X    scales the environment (default 1)\n"
+    "  --exposure X         PNG exposure before tone mapping (default 1)\n"
+    "  --full-pipeline      no specialisation: visibility rays and texture fetches on\n"
+    "                       whatever the scene holds (for comparisons)\n"
+    "  --list-tables        print the tables this build has and exit\n";
+
+int render_main(int argc, char** argv) {
+  using namespace sbn;
+  using namespace sbn::render;
+  std::set<std::string> options = {"scene", "env", "out", "samples", "set", "width", "height",
+                                   "seed", "env-intensity", "exposure", "samples-per-dispatch"};
+  std::set<std::string> flags = {"help", "reference", "rotate", "global-rotation", "full-pipeline", "list-tables"};
+  add_device_options(options, flags);
+  Args args(argc, argv, options, flags);
+  if (args.has("help")) {
+    std::printf("%s%s", kHelp, kDeviceHelp);
+    return 0;
+  }
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  if (args.has("list-tables")) {
+    for (const TableVariant& v : table_variants())
+      std::printf("%-24s %-10s N=%-5u %s  %s\n", v.name, v.set, v.n, v.in_buffer ? "storage buffer" : "const array",
+                  v.header);
+    return 0;
+  }
+  if (args.has("list-devices")) {
+    Instance instance(false);
+    std::printf("%s", describe_devices(instance).c_str());
+    return 0;
+  }
+  for (const char* required : {"scene", "env", "out"})
+    if (!args.has(required)) throw UsageError(std::string("--") + required + " is required (see --help)");
+  if (args.has("reference") && (args.has("samples") || args.has("set")))
+    throw UsageError("--reference fixes the directions; drop --samples and --set");
+
+  const TableVariant& table = args.has("reference")
+                                  ? find_variant("fibonacci", 8192)
+                                  : find_variant(args.get("set", "sbn"), uint32_t(args.integer("samples", 32, 1, 1u << 20)));
+  RenderOptions ro;
+  ro.width = uint32_t(args.integer("width", 256, 1, 16384));
+  ro.height = uint32_t(args.integer("height", 256, 1, 16384));
+  if (args.has("rotate") && args.has("global-rotation")) throw UsageError("--rotate and --global-rotation exclude each other");
+  ro.rotate = args.has("rotate") || args.has("global-rotation");
+  ro.global_rotation = args.has("global-rotation");
+  ro.seed = uint32_t(args.integer("seed", 1, 0, UINT32_MAX));
+  ro.env_intensity = float(args.number("env-intensity", 1.0, 0.0, 1e6));
+  ro.samples_per_dispatch = uint32_t(args.integer("samples-per-dispatch", 0, 0, 1u << 20));
+  const float exposure = float(args.number("exposure", 1.0, 0.0, 1e6));
+  const std::string prefix = args.get("out", "");
+
+  auto t0 = std::chrono::steady_clock::now();
+  Scene scene = load_gltf(args.get("scene", ""));  // input errors come before the device opens
+  Image env = read_exr(args.get("env", ""));
+  DeviceSession session = open_device(args);
+  Renderer renderer(*session.device, scene, env);
+  if (args.has("full-pipeline")) ro.features = full_features(renderer.bvh());
+  RenderResult r = renderer.render(table, ro);
+  write_exr(r.image, prefix + ".exr");
+  write_png(r.image, prefix + ".png", exposure);
+  const std::string rotation = !ro.rotate ? ""
+                               : (ro.global_rotation ? ", one rotation seed " : ", rotated per pixel seed ") +
+                                     std::to_string(ro.seed);
+  double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf(
+      "sbn-render: %s (%s, N=%u) %ux%u%s; %zu triangles, %zu BVH nodes; %s; camera %s; %s: %.3f s in %u "
+      "dispatch(es), wall %.2f s; %llu visibility rays; %s.exr %s.png\n",
+      table.name, table.in_buffer ? "storage buffer" : "const array", table.n, ro.width, ro.height,
+      rotation.c_str(), scene.triangle_count(),
+      renderer.bvh().nodes.size(), describe(r.features).c_str(), scene.camera ? "from file" : "framed",
+      session.device->name().c_str(), r.device_seconds, r.dispatches, wall, static_cast<unsigned long long>(r.visibility_rays), prefix.c_str(),
+      prefix.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return sbn::run_tool("sbn-render", render_main, argc, argv); }

@@ -1,0 +1,40 @@
+// sbn-make-scene: writes the shipped demo scene (scenes/shadows.gltf + .bin + texture PNG,
+// or one .glb). Deterministic: the committed files are this tool's output.
+#include <cstdio>
+#include <string>
+
+#include "cli/args.h"
+#include "render/gltf.h"
+#include "render/scene.h"
+
+namespace {
+
+const char* kHelp =
+    "usage: sbn-make-scene --out scenes/shadows.gltf|.glb [--no-camera]\n"
+    "Writes the demo scene: a checker-textured ground plane with a sphere, a box, a torus and\n"
+    "a column that shadow each other, and a camera (--no-camera leaves it out, so renderers\n"
+    "frame the scene themselves).\n";
+
+int run(int argc, char** argv) {
+  sbn::Args args(argc, argv, {"out"}, {"help", "no-camera"});
+  if (args.has("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (!args.has("out")) throw sbn::UsageError("--out FILE is required");
+  sbn::render::SceneParts scene = sbn::render::demo_scene_parts();
+  if (args.has("no-camera")) scene.camera.reset();
+  sbn::render::write_gltf(scene, args.get("out", ""));
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sbn-make-scene: %s\n", e.what());
+    return 2;
+  }
+}

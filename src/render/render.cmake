@@ -1,0 +1,182 @@
+# sbn-render: QMC environment lighting that embeds the baked tables (docs/rendering.md).
+#
+# How the tables reach the shader: for every point set and size, shaders/render/render.comp
+# is compiled at build time (glslangValidator, like shaders/CMakeLists.txt) with a tiny
+# generated wrapper "render_table.h" on its include path that #includes the table's
+# generated header (sbn_0064.h, fibonacci_0064.h, ...) and names its macros. SBN headers
+# come from the committed tables/ directory; sizes missing there are baked into the build
+# directory with sbn-bake. Peer sets are written by sbn-render-tables through the
+# project's table writer. Each SPIR-V module is embedded in the binary; a generated
+# registry (variants.cpp) lists them and includes the same headers on the C++ side.
+find_package(TinyGLTF CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
+find_path(SBN_STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb)
+if(NOT SBN_STB_INCLUDE_DIR)
+  message(FATAL_ERROR "render: stb_image_write.h not found (install libstb-dev)")
+endif()
+
+set(SBN_RENDER_SIZES "32;64" CACHE STRING "Sample counts sbn-render is built for (one shader per set and size)")
+set(SBN_RENDER_PEERS fibonacci hammersley sobol lp random)
+set(SBN_RENDER_REFERENCE fibonacci:8192)  # the --reference directions
+set(SBN_RENDER_GEN ${CMAKE_CURRENT_BINARY_DIR}/render)
+set(SBN_RENDER_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders/render)
+file(MAKE_DIRECTORY ${SBN_RENDER_GEN}/spv ${SBN_RENDER_GEN}/tables ${SBN_RENDER_GEN}/sbn_tables)
+
+# ---- the part without Vulkan: scenes, glTF, BVH, images, SSIM, sky ----
+add_library(sbn_render_core STATIC
+  render/scene.cpp render/gltf.cpp render/bvh.cpp render/features.cpp
+  render/image.cpp render/ssim.cpp render/sky.cpp)
+target_include_directories(sbn_render_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${SBN_STB_INCLUDE_DIR})
+target_link_libraries(sbn_render_core PUBLIC sbn_util glm::glm
+                      PRIVATE TinyGLTF::TinyGLTF OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
+
+# ---- the tables ----
+function(sbn_render_name out set n)
+  if(n LESS 10)
+    set(${out} "${set}_000${n}" PARENT_SCOPE)
+  elseif(n LESS 100)
+    set(${out} "${set}_00${n}" PARENT_SCOPE)
+  elseif(n LESS 1000)
+    set(${out} "${set}_0${n}" PARENT_SCOPE)
+  else()
+    set(${out} "${set}_${n}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+add_executable(sbn-render-tables render/gen_tables.cpp)
+target_link_libraries(sbn-render-tables PRIVATE sbn_tables sbn_peers sbn_metrics sbn_args)
+
+set(_peer_headers)
+set(_variants)  # entries "name|set|n|include_dir|table|force_buffer"
+foreach(set IN LISTS SBN_RENDER_PEERS)
+  foreach(n IN LISTS SBN_RENDER_SIZES)
+    sbn_render_name(t ${set} ${n})
+    list(APPEND _peer_headers ${SBN_RENDER_GEN}/tables/${t}.h)
+    list(APPEND _variants "${t}|${set}|${n}|${SBN_RENDER_GEN}/tables|${t}|0")
+  endforeach()
+endforeach()
+string(REPLACE ":" ";" _ref "${SBN_RENDER_REFERENCE}")
+list(GET _ref 0 _ref_set)
+list(GET _ref 1 _ref_n)
+sbn_render_name(_ref_table ${_ref_set} ${_ref_n})
+list(APPEND _peer_headers ${SBN_RENDER_GEN}/tables/${_ref_table}.h)
+list(APPEND _variants "${_ref_table}|${_ref_set}|${_ref_n}|${SBN_RENDER_GEN}/tables|${_ref_table}|0")
+# The same small table forced onto the storage-buffer path, for the test that both paths agree.
+list(GET SBN_RENDER_SIZES 0 _first_n)
+sbn_render_name(_buf_table fibonacci ${_first_n})
+list(APPEND _variants "${_buf_table}_buffer|fibonacci|${_first_n}|${SBN_RENDER_GEN}/tables|${_buf_table}|1")
+
+string(REPLACE ";" "," _sizes_csv "${SBN_RENDER_SIZES}")
+string(REPLACE ";" "," _peers_csv "${SBN_RENDER_PEERS}")
+add_custom_command(
+  OUTPUT ${_peer_headers}
+  COMMAND sbn-render-tables --out ${SBN_RENDER_GEN}/tables --sets ${_peers_csv} --sizes ${_sizes_csv}
+          --extra ${SBN_RENDER_REFERENCE}
+  DEPENDS sbn-render-tables
+  COMMENT "sbn-render: peer tables"
+  VERBATIM)
+
+# SBN: the committed tables/ headers; sizes not there yet are baked into the build dir.
+set(_bake_sizes)
+set(_bake_headers)
+foreach(n IN LISTS SBN_RENDER_SIZES)
+  sbn_render_name(t sbn ${n})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/tables/${t}.h)
+    list(APPEND _variants "${t}|sbn|${n}|${PROJECT_SOURCE_DIR}/tables|${t}|0")
+  else()
+    list(APPEND _bake_sizes ${n})
+    list(APPEND _bake_headers ${SBN_RENDER_GEN}/sbn_tables/${t}.h)
+    list(APPEND _variants "${t}|sbn|${n}|${SBN_RENDER_GEN}/sbn_tables|${t}|0")
+  endif()
+endforeach()
+if(_bake_sizes)
+  string(REPLACE ";" "," _bake_csv "${_bake_sizes}")
+  message(STATUS "render: tables/ lacks SBN sizes ${_bake_csv}; the build bakes them into ${SBN_RENDER_GEN}/sbn_tables")
+  add_custom_command(
+    OUTPUT ${_bake_headers}
+    COMMAND sbn-bake --sizes ${_bake_csv} --out ${SBN_RENDER_GEN}/sbn_tables
+    DEPENDS sbn-bake
+    COMMENT "sbn-render: baking SBN tables ${_bake_csv} (tables/ has none)"
+    VERBATIM)
+endif()
+
+# ---- one shader per variant ----
+set(_spv_headers)
+set(_registry_includes "")
+set(_registry_entries "")
+foreach(v IN LISTS _variants)
+  string(REPLACE "|" ";" f "${v}")
+  list(GET f 0 name)
+  list(GET f 1 set)
+  list(GET f 2 n)
+  list(GET f 3 dir)
+  list(GET f 4 table)
+  list(GET f 5 force_buffer)
+  string(TOUPPER ${table} M)
+  set(vdir ${SBN_RENDER_GEN}/variants/${name})
+  set(wrapper "// Generated by src/render/render.cmake: the table render.comp is compiled with.\n")
+  if(force_buffer)
+    string(APPEND wrapper "#define SBN_CONST_ARRAY_MAX_N 0\n")
+  endif()
+  string(APPEND wrapper "#include \"${table}.h\"\n#define RT_N ${M}_N\n#define RT_POINT(i) ${M}_POINT(i)\n"
+         "#define RT_IN_BUFFER ${M}_IN_BUFFER\n#if RT_IN_BUFFER\n#define RT_BUFFER_DECL ${M}_BUFFER\n#endif\n")
+  file(CONFIGURE OUTPUT ${vdir}/render_table.h CONTENT "${wrapper}" @ONLY)
+  set(out ${SBN_RENDER_GEN}/spv/render_${name}.spv.h)
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND Vulkan::glslangValidator -V --target-env vulkan1.2 --quiet -I${SBN_RENDER_SHADER_DIR} -I${vdir}
+            -I${dir} --vn sbn_render_spv_${name} --depfile ${out}.d -o ${out} ${SBN_RENDER_SHADER_DIR}/render.comp
+    DEPENDS ${SBN_RENDER_SHADER_DIR}/render.comp ${SBN_RENDER_SHADER_DIR}/render_common.glsl
+            ${vdir}/render_table.h ${dir}/${table}.h
+    DEPFILE ${out}.d
+    COMMENT "glslang render.comp (${name})"
+    VERBATIM)
+  list(APPEND _spv_headers ${out})
+  if(force_buffer OR n GREATER 1024)
+    set(in_buffer true)
+  else()
+    set(in_buffer false)
+  endif()
+  string(APPEND _registry_includes "#include \"${out}\"\n#include \"${dir}/${table}.h\"\n")
+  string(APPEND _registry_entries
+         "      {\"${name}\", \"${set}\", ${n}, ${in_buffer}, ${table}, sbn_render_spv_${name}, sizeof(sbn_render_spv_${name}), \"${dir}/${table}.h\"},\n")
+endforeach()
+file(CONFIGURE OUTPUT ${SBN_RENDER_GEN}/variants.cpp CONTENT
+"// Generated by src/render/render.cmake: every table variant sbn-render is built with.
+#include <cstdint>
+#include \"render/variants.h\"
+@_registry_includes@
+namespace sbn::render {
+const std::vector<TableVariant>& table_variants() {
+  static const std::vector<TableVariant> variants = {
+@_registry_entries@  };
+  return variants;
+}
+}  // namespace sbn::render
+" @ONLY)
+add_custom_target(sbn_render_shaders DEPENDS ${_spv_headers})
+
+# ---- the Vulkan part and the tools ----
+add_library(sbn_render STATIC render/renderer.cpp render/variant_lookup.cpp ${SBN_RENDER_GEN}/variants.cpp)
+add_dependencies(sbn_render sbn_render_shaders)
+target_link_libraries(sbn_render PUBLIC sbn_render_core sbn_device)
+
+add_executable(sbn-render cli/sbn_render.cpp)
+target_link_libraries(sbn-render PRIVATE sbn_render sbn_cli)
+add_executable(sbn-compare cli/sbn_compare.cpp)
+target_link_libraries(sbn-compare PRIVATE sbn_render_core sbn_args)
+add_executable(sbn-sky cli/sbn_sky.cpp)
+target_link_libraries(sbn-sky PRIVATE sbn_render_core sbn_args)
+add_executable(sbn-make-scene render/make_scene.cpp)
+target_link_libraries(sbn-make-scene PRIVATE sbn_render_core sbn_args)
+
+# The shipped environment map, made by the project at build time (nothing downloaded).
+set(SBN_SKY_EXR ${PROJECT_BINARY_DIR}/scenes/sky.exr)
+add_custom_command(
+  OUTPUT ${SBN_SKY_EXR}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/scenes
+  COMMAND sbn-sky --out ${SBN_SKY_EXR}
+  DEPENDS sbn-sky
+  COMMENT "sbn-sky: scenes/sky.exr"
+  VERBATIM)
+add_custom_target(sbn_sky ALL DEPENDS ${SBN_SKY_EXR})

@@ -1,0 +1,187 @@
+#include "render/renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <glm/geometric.hpp>
+#include <stdexcept>
+
+#include "device/buffer.h"
+#include "device/commands.h"
+#include "device/compute_pipeline.h"
+#include "device/timestamps.h"
+
+namespace sbn::render {
+
+namespace {
+
+constexpr uint32_t kBindings = 9;
+constexpr uint32_t kTile = 8;  // 8 x 8 pixels per workgroup (local_size_x = 64)
+
+struct Push {
+  float eye[4], forward[4], right[4], up[4];
+  uint32_t size[4], range[4];
+};
+static_assert(sizeof(Push) == 96);
+
+float as_float(uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, 4);
+  return f;
+}
+
+std::unique_ptr<Buffer> upload(const Device& device, const void* data, size_t bytes) {
+  auto b = std::make_unique<Buffer>(device, std::max<size_t>(bytes, 16));
+  std::memset(b->data(), 0, b->size());
+  if (bytes) std::memcpy(b->data(), data, bytes);
+  return b;
+}
+
+}  // namespace
+
+struct Renderer::Buffers {
+  std::unique_ptr<Buffer> nodes, tris, attrs, materials, texels, env;
+};
+
+Renderer::Renderer(const Device& device, const Scene& scene, const Image& environment)
+    : device_(device), scene_(scene) {
+  if (scene.triangle_count() == 0) throw std::invalid_argument("the scene has no triangles");
+  if (environment.width == 0 || environment.height == 0 || environment.channels != 3)
+    throw std::invalid_argument("the environment map is empty");
+  if (scene_.materials.empty()) scene_.materials.push_back(Material{});
+  bvh_ = build_bvh(scene_);
+  Bounds b = scene_bounds(scene_);
+  ray_offset_ = 1e-4f * std::max(glm::length(b.hi - b.lo), 1e-20f);
+  env_width_ = environment.width;
+  env_height_ = environment.height;
+  buffers_ = std::make_unique<Buffers>();
+
+  buffers_->nodes = upload(device, bvh_.nodes.data(), bvh_.nodes.size() * sizeof(BvhNode));
+  const size_t tris = scene_.triangle_count();
+  std::vector<glm::vec4> tri(3 * tris), attr(4 * tris);
+  for (size_t i = 0; i < tris; ++i) {
+    uint32_t t = bvh_.order[i];
+    const glm::vec3* p = &scene_.positions[3 * size_t(t)];
+    const glm::vec3* n = &scene_.normals[3 * size_t(t)];
+    const glm::vec2* uv = &scene_.uvs[3 * size_t(t)];
+    uint32_t mat = std::min<uint32_t>(scene_.material[t], uint32_t(scene_.materials.size() - 1));
+    tri[3 * i] = glm::vec4(p[0], as_float(mat));
+    tri[3 * i + 1] = glm::vec4(p[1] - p[0], 0.0f);
+    tri[3 * i + 2] = glm::vec4(p[2] - p[0], 0.0f);
+    attr[4 * i] = glm::vec4(n[0], uv[0].x);
+    attr[4 * i + 1] = glm::vec4(n[1], uv[0].y);
+    attr[4 * i + 2] = glm::vec4(n[2], uv[1].x);
+    attr[4 * i + 3] = glm::vec4(uv[1].y, uv[2].x, uv[2].y, 0.0f);
+  }
+  buffers_->tris = upload(device, tri.data(), tri.size() * sizeof(glm::vec4));
+  buffers_->attrs = upload(device, attr.data(), attr.size() * sizeof(glm::vec4));
+
+  std::vector<uint32_t> texels, offsets;
+  for (const Texture& t : scene_.textures) {
+    offsets.push_back(uint32_t(texels.size()));
+    texels.insert(texels.end(), t.rgba8.begin(), t.rgba8.end());
+  }
+  std::vector<glm::vec4> mats;
+  for (const Material& m : scene_.materials) {
+    mats.push_back(m.base_color);
+    glm::uvec4 tex(0u);
+    if (m.texture >= 0 && size_t(m.texture) < scene_.textures.size()) {
+      const Texture& t = scene_.textures[size_t(m.texture)];
+      if (t.width && t.height && t.rgba8.size() == size_t(t.width) * t.height)
+        tex = glm::uvec4(offsets[size_t(m.texture)], t.width, t.height,
+                         1u | (t.clamp_s ? 2u : 0u) | (t.clamp_t ? 4u : 0u));
+    }
+    mats.push_back(glm::vec4(as_float(tex.x), as_float(tex.y), as_float(tex.z), as_float(tex.w)));
+  }
+  buffers_->materials = upload(device, mats.data(), mats.size() * sizeof(glm::vec4));
+  buffers_->texels = upload(device, texels.data(), texels.size() * 4);
+
+  std::vector<glm::vec4> env(size_t(env_width_) * env_height_);
+  for (size_t i = 0; i < env.size(); ++i)
+    env[i] = glm::vec4(std::max(0.0f, environment.data[3 * i]), std::max(0.0f, environment.data[3 * i + 1]),
+                       std::max(0.0f, environment.data[3 * i + 2]), 0.0f);
+  buffers_->env = upload(device, env.data(), env.size() * sizeof(glm::vec4));
+}
+
+Renderer::~Renderer() = default;
+
+Camera Renderer::default_camera(float aspect) const {
+  return scene_.camera ? *scene_.camera : frame_scene(scene_, aspect);
+}
+
+Features Renderer::features(const Camera& camera) const { return scene_features(scene_, bvh_, &camera.position); }
+
+RenderResult Renderer::render(const TableVariant& table, const RenderOptions& o) {
+  if (o.width == 0 || o.height == 0 || o.width > 16384 || o.height > 16384)
+    throw std::invalid_argument("image size must be 1..16384 pixels per side");
+  RenderResult result;
+  const float aspect = float(o.width) / float(o.height);
+  result.camera = o.camera ? *o.camera : default_camera(aspect);
+  result.features = o.features ? *o.features : features(result.camera);
+  const Features& f = result.features;
+
+  const Camera& c = result.camera;
+  glm::vec3 fw = glm::normalize(c.forward);
+  glm::vec3 right = glm::cross(fw, c.up);
+  if (glm::length(right) < 1e-6f) right = glm::cross(fw, std::abs(fw.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
+  right = glm::normalize(right);
+  glm::vec3 up = glm::cross(right, fw);
+  float th = std::tan(0.5f * c.yfov);
+
+  const size_t pixels = size_t(o.width) * o.height;
+  Buffer out(device_, pixels * 16);
+  Buffer stats(device_, 16);
+  std::memset(stats.data(), 0, 16);
+  auto table_buffer = upload(device_, table.xyz, table.in_buffer ? size_t(table.n) * 12 : 0);
+
+  std::vector<uint32_t> spec = {f.occlusion ? 1u : 0u, f.textures ? 1u : 0u, o.rotate ? 1u : 0u,
+                                std::max(2u, f.stack_size)};
+  ComputePipeline pipeline(device_, table.spirv, table.spirv_bytes, kBindings, sizeof(Push), spec);
+  pipeline.bind({&out, buffers_->nodes.get(), buffers_->tris.get(), buffers_->attrs.get(), buffers_->materials.get(),
+                 buffers_->texels.get(), buffers_->env.get(), table_buffer.get(), &stats});
+
+  Push push{};
+  const float* e = &c.position.x;
+  for (int k = 0; k < 3; ++k) {
+    push.eye[k] = e[k];
+    push.forward[k] = fw[k];
+    push.right[k] = right[k] * th * aspect;
+    push.up[k] = up[k] * th;
+  }
+  push.eye[3] = ray_offset_;
+  push.forward[3] = o.env_intensity;
+  push.size[0] = o.width;
+  push.size[1] = o.height;
+  push.size[2] = env_width_;
+  push.size[3] = env_height_;
+  push.range[2] = o.seed;
+
+  uint32_t chunk = o.samples_per_dispatch;
+  if (chunk == 0) chunk = uint32_t(std::clamp<size_t>((size_t(1) << 24) / pixels, 1, table.n));
+  const uint32_t groups = ((o.width + kTile - 1) / kTile) * ((o.height + kTile - 1) / kTile);
+  Commands cmd(device_);
+  Timestamps ts(device_, 2);
+  for (uint32_t begin = 0; begin < table.n || begin == 0; begin += chunk) {
+    push.range[0] = begin;
+    push.range[1] = std::min(table.n, begin + chunk);
+    push.range[3] = (begin == 0 ? 1u : 0u) | (o.global_rotation ? 2u : 0u);
+    VkCommandBuffer cb = cmd.begin();
+    ts.reset(cb);
+    ts.write(cb, 0);
+    cmd.dispatch(pipeline, groups, &push);
+    ts.write(cb, 1);
+    cmd.submit_and_wait();
+    result.device_seconds += ts.seconds_between(0, 1);
+    ++result.dispatches;
+    if (table.n == 0) break;
+  }
+  result.visibility_rays = stats.as<uint32_t>()[0];
+  result.texture_fetches = stats.as<uint32_t>()[1];
+  result.image = Image(o.width, o.height, 3);
+  const float* px = out.as<float>();
+  for (size_t i = 0; i < pixels; ++i)
+    for (int k = 0; k < 3; ++k) result.image.data[3 * i + size_t(k)] = px[4 * i + size_t(k)];
+  return result;
+}
+
+}  // namespace sbn::render

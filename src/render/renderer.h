@@ -1,0 +1,62 @@
+#pragma once
+// The Vulkan side of sbn-render: uploads a scene (BVH built on the CPU), its textures and
+// an environment map once, then renders with any table variant. One compute invocation
+// per pixel; the N directions are split over several dispatches when there are many.
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+#include "device/device.h"
+#include "render/bvh.h"
+#include "render/features.h"
+#include "render/image.h"
+#include "render/scene.h"
+#include "render/variants.h"
+
+namespace sbn::render {
+
+struct RenderOptions {
+  uint32_t width = 256, height = 256;
+  bool rotate = false;          // seeded random rotation of the set per pixel
+  bool global_rotation = false; // with rotate: one random rotation for the whole image
+  uint32_t seed = 1;            // rotation seed (same seed, same image)
+  float env_intensity = 1.0f;   // scales the environment
+  uint32_t samples_per_dispatch = 0;    // 0: about 2^24 / pixels, at least 1
+  std::optional<Features> features;     // default: scene_features (tests force full_features)
+  std::optional<Camera> camera;         // default: the scene's, else frame_scene
+};
+
+struct RenderResult {
+  Image image;                  // linear RGB
+  Features features;            // what the pipeline was specialised with
+  Camera camera;
+  double device_seconds = 0.0;  // sum of the dispatches' timestamp intervals
+  uint32_t dispatches = 0;
+  uint64_t visibility_rays = 0, texture_fetches = 0;  // counted by the shader
+};
+
+class Renderer {
+ public:
+  // Throws std::invalid_argument for an empty scene or environment.
+  Renderer(const Device& device, const Scene& scene, const Image& environment);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  RenderResult render(const TableVariant& table, const RenderOptions& options);
+  const Bvh& bvh() const { return bvh_; }
+  // The features of the scene seen from `camera` (what render() uses by default).
+  Features features(const Camera& camera) const;
+  Camera default_camera(float aspect) const;
+
+ private:
+  struct Buffers;
+  const Device& device_;
+  Scene scene_;
+  Bvh bvh_;
+  float ray_offset_;
+  uint32_t env_width_, env_height_;
+  std::unique_ptr<Buffers> buffers_;
+};
+
+}  // namespace sbn::render

@@ -1,0 +1,28 @@
+#include <set>
+#include <stdexcept>
+
+#include "render/variants.h"
+
+namespace sbn::render {
+
+const TableVariant& find_variant(const std::string& set, uint32_t n, bool buffer_path) {
+  for (const TableVariant& v : table_variants()) {
+    const std::string name = v.name;
+    const bool forced = name.size() > 7 && name.compare(name.size() - 7, 7, "_buffer") == 0;
+    if (set == v.set && n == v.n && forced == buffer_path) return v;
+  }
+  std::set<std::string> sets;
+  std::set<uint32_t> sizes;
+  for (const TableVariant& v : table_variants()) {
+    sets.insert(v.set);
+    if (std::string(v.set) == set) sizes.insert(v.n);
+  }
+  std::string s, z;
+  for (const auto& x : sets) s += (s.empty() ? "" : ", ") + x;
+  for (uint32_t x : sizes) z += (z.empty() ? "" : ", ") + std::to_string(x);
+  if (!sets.count(set)) throw std::invalid_argument("unknown point set '" + set + "' (built: " + s + ")");
+  throw std::invalid_argument("no " + set + " table with " + std::to_string(n) + " directions in this build (built: " +
+                              z + "; more with cmake -DSBN_RENDER_SIZES=...)");
+}
+
+}  // namespace sbn::render

@@ -1,0 +1,20 @@
+# Renderer tests: fast; the Vulkan ones on lavapipe with validation (SBN_TEST_ENV).
+if(NOT TARGET sbn_render)
+  return()  # render part skipped (its packages are missing)
+endif()
+
+add_executable(render_core_tests test_image.cpp test_scene.cpp)
+target_include_directories(render_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(render_core_tests PRIVATE sbn_render_core GTest::gtest_main)
+target_compile_definitions(render_core_tests PRIVATE SBN_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
+gtest_discover_tests(render_core_tests TEST_PREFIX render. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
+
+add_executable(render_vulkan_tests test_render.cpp)
+target_include_directories(render_vulkan_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(render_vulkan_tests PRIVATE sbn_render sbn_tables GTest::gtest_main)
+gtest_discover_tests(render_vulkan_tests TEST_PREFIX render. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
+
+add_test(NAME render.cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_cli_test.sh $<TARGET_FILE:sbn-render> $<TARGET_FILE:sbn-compare>
+                 $<TARGET_FILE:sbn-sky> ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(render.cli PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# sbn-render, sbn-compare and sbn-sky on the command line: a small render, SSIM of an image
+# against itself, and a one-line error with exit code 2 for each kind of bad input.
+set -u
+render=$1 compare=$2 sky=$3 scenes=$4
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail=0
+check() {  # description command...
+  local what=$1; shift
+  if ! "$@"; then echo "FAIL: $what"; fail=1; fi
+}
+check_error() {  # tool-name expected-text command...
+  local tool=$1 want=$2; shift 2
+  "$@" >"$dir/out" 2>"$dir/err"; local rc=$?
+  if [ $rc -ne 2 ] || ! grep -q -- "$want" "$dir/err" || [ "$(wc -l <"$dir/err")" -ne 1 ] ||
+     ! grep -q "^$tool: " "$dir/err"; then
+    echo "FAIL: $* -> rc=$rc, stderr: $(cat "$dir/err")"; fail=1
+  fi
+}
+
+"$sky" --width 64 --height 32 --out "$dir/sky.exr"; check "sbn-sky exits 0" test $? -eq 0
+"$sky" --width 64 --height 32 --out "$dir/sky2.exr"
+check "sbn-sky is deterministic" cmp -s "$dir/sky.exr" "$dir/sky2.exr"
+
+"$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --samples 32 --set fibonacci --width 24 --height 20 \
+  --out "$dir/a" >"$dir/out" 2>"$dir/err"
+check "sbn-render exits 0 ($(cat "$dir/err"))" test $? -eq 0
+check "sbn-render writes the EXR" test -s "$dir/a.exr"
+check "sbn-render writes the PNG" test -s "$dir/a.png"
+check "sbn-render prints one line" test "$(wc -l <"$dir/out")" -eq 1
+check "summary names the table" grep -q "fibonacci_0032 (const array, N=32) 24x20" "$dir/out"
+check "summary names the specialisation" grep -q "occlusion on, textures on" "$dir/out"
+check "PNG signature" test "$(head -c 4 "$dir/a.png" | tail -c 3)" = "PNG"
+
+"$compare" "$dir/a.exr" "$dir/a.exr" >"$dir/cmp"; check "sbn-compare exits 0" test $? -eq 0
+check "SSIM of an image with itself is 1, RMSE 0" grep -qx "ssim 1.000000 rmse 0" "$dir/cmp"
+"$compare" --montage "$dir/m.png" "$dir/a.exr" "$dir/a.exr"; check "montage" test -s "$dir/m.png"
+
+# Bad input: a one-line error and exit code 2, before any device work.
+check_error sbn-render "cannot open file" "$render" --scene "$dir/none.gltf" --env "$dir/sky.exr" --out "$dir/x"
+echo "not an exr" >"$dir/bad.exr"
+check_error sbn-render "not an OpenEXR file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/bad.exr" --out "$dir/x"
+head -c 100 "$dir/sky.exr" >"$dir/cut.exr"
+check_error sbn-render "cannot read OpenEXR file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/cut.exr" --out "$dir/x"
+check_error sbn-render "cannot open file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/none.exr" --out "$dir/x"
+echo "{ broken" >"$dir/bad.gltf"
+check_error sbn-render "not a readable glTF file" "$render" --scene "$dir/bad.gltf" --env "$dir/sky.exr" --out "$dir/x"
+check_error sbn-render "unknown point set" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --set nope --out "$dir/x"
+check_error sbn-render "no sbn table with 33" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --samples 33 --out "$dir/x"
+check_error sbn-render "is required" "$render" --scene "$scenes/shadows.gltf" --out "$dir/x"
+check_error sbn-render "unknown option" "$render" --bogus
+check_error sbn-render "drop --samples" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --samples 32 --out "$dir/x"
+check_error sbn-render "cannot write" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --width 16 --height 16 --out "$dir/no/such/dir/x"
+check "no output left by failed runs" test ! -e "$dir/x.exr"
+
+check_error sbn-compare "cannot open file" "$compare" "$dir/a.exr" "$dir/none.exr"
+check_error sbn-compare "not an OpenEXR file" "$compare" "$dir/a.exr" "$dir/bad.exr"
+check_error sbn-compare "differ in size" "$compare" "$dir/a.exr" "$dir/sky.exr"
+check_error sbn-compare "needs two images" "$compare" "$dir/a.exr"
+check_error sbn-sky "out of range" "$sky" --sun-radius 90 --out "$dir/s.exr"
+check_error sbn-sky "is required" "$sky"
+
+exit $fail

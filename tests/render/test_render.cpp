@@ -1,0 +1,235 @@
+// The renderer on lavapipe (validation on): the analytic sphere, specialised pipelines
+// against the full one, the const-array and storage-buffer table paths, rotations, and
+// every built table variant.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "render/bvh.h"
+#include "render/renderer.h"
+#include "render/sky.h"
+#include "render/variants.h"
+#include "render/render_fixtures.h"
+#include "support/vulkan_test.h"
+#include "tables/table_loader.h"
+
+namespace sbn::render::test {
+namespace {
+
+Image constant_env(float value) {
+  Image e(16, 8);
+  std::fill(e.data.begin(), e.data.end(), value);
+  return e;
+}
+
+Image small_sky() {
+  SkyParams p;
+  p.width = 64;
+  p.height = 32;
+  return procedural_sky(p);
+}
+
+Camera looking_at_origin(float distance) {
+  Camera c;
+  c.position = glm::vec3(0.3f, 0.5f, distance);
+  c.forward = glm::normalize(-c.position);
+  c.up = glm::vec3(0, 1, 0);
+  c.yfov = 0.6f;
+  return c;
+}
+
+// Which pixels see the scene: the shader's camera rays, traced on the CPU.
+std::vector<bool> hit_mask(const Scene& s, const Bvh& bvh, const Camera& c, uint32_t w, uint32_t h) {
+  glm::vec3 fw = glm::normalize(c.forward), right = glm::normalize(glm::cross(fw, c.up)), up = glm::cross(right, fw);
+  float th = std::tan(0.5f * c.yfov), aspect = float(w) / float(h);
+  std::vector<bool> mask(size_t(w) * h);
+  for (uint32_t y = 0; y < h; ++y)
+    for (uint32_t x = 0; x < w; ++x) {
+      float nx = (x + 0.5f) / w * 2 - 1, ny = (y + 0.5f) / h * 2 - 1;
+      Ray r{c.position, glm::normalize(fw + nx * right * th * aspect - ny * up * th)};
+      mask[size_t(y) * w + x] = intersect_bvh(s, bvh, r, 0.0f, 1e30f).hit;
+    }
+  return mask;
+}
+
+double max_difference(const Image& a, const Image& b) {
+  double d = 0.0;
+  for (size_t i = 0; i < a.data.size(); ++i)
+    d = std::max(d, std::abs(double(a.data[i]) - b.data[i]) / std::max(1.0, std::abs(double(b.data[i]))));
+  return d;
+}
+
+class Render : public sbn::test::VulkanTest {};
+
+// A white-ish sphere (albedo 0.8) under a constant environment of radiance 1: every visible
+// point integrates albedo/pi * integral of max(0, n.w) over the sphere = albedo/pi * pi = 0.8.
+TEST_F(Render, SphereUnderConstantEnvironmentIntegratesToTheAnalyticValue) {
+  Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f);
+  Renderer r(device(), s, constant_env(1.0f));
+  RenderOptions o;
+  o.width = o.height = 40;
+  o.camera = looking_at_origin(4.0f);
+  auto mask = hit_mask(s, r.bvh(), *o.camera, o.width, o.height);
+  struct Case {
+    const char* set;
+    uint32_t n;
+    double mean_tol, max_tol;
+  } cases[] = {{"fibonacci", 8192, 1e-3, 3e-3}, {"sbn", 64, 0.01, 0.04}, {"fibonacci", 64, 0.01, 0.04}};
+  for (const Case& c : cases) {
+    RenderResult res = r.render(find_variant(c.set, c.n), o);
+    EXPECT_FALSE(res.features.occlusion);
+    double sum = 0.0, worst = 0.0;
+    size_t hits = 0;
+    for (size_t p = 0; p < mask.size(); ++p)
+      for (int k = 0; k < 3; ++k) {
+        float v = res.image.data[3 * p + size_t(k)];
+        if (!mask[p]) {
+          ASSERT_EQ(v, 1.0f) << "background pixel " << p;  // the environment itself
+          continue;
+        }
+        sum += v;
+        worst = std::max(worst, std::abs(v - 0.8));
+        ++hits;
+      }
+    ASSERT_GT(hits, 300u);
+    double mean = sum / double(hits);
+    EXPECT_NEAR(mean, 0.8, 0.8 * c.mean_tol) << c.set << " " << c.n;
+    EXPECT_LT(worst, 0.8 * c.max_tol) << c.set << " " << c.n;
+    std::printf("[ analytic ] %s N=%u: mean %.6f (want 0.8), max |error| %.2e\n", c.set, c.n, mean, worst);
+  }
+}
+
+// A single convex object cannot shadow itself: the scene's pipeline traces no visibility
+// ray and fetches no texture, and renders what the full pipeline renders.
+TEST_F(Render, ConvexSceneGetsPipelineWithoutVisibilityRaysAndTheSameImage) {
+  Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.7f, 24, 12);
+  Renderer r(device(), s, small_sky());
+  RenderOptions o;
+  o.width = o.height = 32;
+  o.camera = looking_at_origin(3.5f);
+  const TableVariant& v = find_variant("sbn", 64);
+  RenderResult spec = r.render(v, o);
+  EXPECT_FALSE(spec.features.occlusion);
+  EXPECT_FALSE(spec.features.textures);
+  EXPECT_EQ(spec.visibility_rays, 0u);
+  EXPECT_EQ(spec.texture_fetches, 0u);
+  o.features = full_features(r.bvh());
+  RenderResult full = r.render(v, o);
+  EXPECT_TRUE(full.features.occlusion);
+  EXPECT_GT(full.visibility_rays, 10000u);
+  EXPECT_LE(max_difference(spec.image, full.image), 1e-6);
+}
+
+// No textures anywhere: the texture code is specialised away, with the same image.
+TEST_F(Render, UntexturedSceneGetsPipelineWithoutTexturesAndTheSameImage) {
+  Scene s = sphere_scene(glm::vec3(-0.6f, 0.5f, 0.0f), 0.5f, 0.7f, 24, 12);
+  add_box(s, glm::scale(glm::translate(glm::mat4(1.0f), glm::vec3(0.6f, 0.3f, 0.2f)), glm::vec3(0.3f)), 0);
+  uint32_t grey = s.add_material({glm::vec4(0.5f, 0.45f, 0.4f, 1.0f), -1});
+  add_ground(s, glm::scale(glm::mat4(1.0f), glm::vec3(3.0f)), grey, 1.0f);
+  Renderer r(device(), s, small_sky());
+  RenderOptions o;
+  o.width = o.height = 32;
+  o.camera = looking_at_origin(4.0f);
+  const TableVariant& v = find_variant("fibonacci", 32);
+  RenderResult spec = r.render(v, o);
+  EXPECT_TRUE(spec.features.occlusion);
+  EXPECT_FALSE(spec.features.textures);
+  EXPECT_GT(spec.visibility_rays, 0u);
+  o.features = full_features(r.bvh());
+  RenderResult full = r.render(v, o);
+  EXPECT_TRUE(full.features.textures);
+  EXPECT_EQ(full.visibility_rays, spec.visibility_rays);
+  EXPECT_LE(max_difference(spec.image, full.image), 1e-6);
+}
+
+TEST_F(Render, DemoSceneUsesOcclusionAndTextures) {
+  Scene s = demo_scene();
+  Renderer r(device(), s, small_sky());
+  RenderOptions o;
+  o.width = o.height = 24;
+  RenderResult res = r.render(find_variant("sbn", 32), o);
+  EXPECT_TRUE(res.features.occlusion);
+  EXPECT_TRUE(res.features.textures);
+  EXPECT_GT(res.visibility_rays, 0u);
+  EXPECT_GT(res.texture_fetches, 0u);
+  EXPECT_EQ(res.features.stack_size, r.bvh().depth + 1);
+}
+
+// The same table through the const array and through the storage buffer.
+TEST_F(Render, StorageBufferPathMatchesConstArrayPath) {
+  const TableVariant& a = find_variant("fibonacci", 32);
+  const TableVariant& b = find_variant("fibonacci", 32, true);
+  EXPECT_FALSE(a.in_buffer);
+  EXPECT_TRUE(b.in_buffer);
+  EXPECT_TRUE(find_variant("fibonacci", 8192).in_buffer);
+  Scene s = demo_scene();
+  Renderer r(device(), s, small_sky());
+  RenderOptions o;
+  o.width = o.height = 24;
+  Image ia = r.render(a, o).image, ib = r.render(b, o).image;
+  EXPECT_LE(max_difference(ia, ib), 1e-6);
+}
+
+TEST_F(Render, RotationIsSeededAndReproducible) {
+  Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.7f, 24, 12);
+  Renderer r(device(), s, small_sky());
+  RenderOptions o;
+  o.width = o.height = 24;
+  o.camera = looking_at_origin(3.5f);
+  const TableVariant& v = find_variant("sbn", 32);
+  Image fixed = r.render(v, o).image;
+  o.rotate = true;
+  Image one = r.render(v, o).image, again = r.render(v, o).image;
+  o.seed = 2;
+  Image two = r.render(v, o).image;
+  o.global_rotation = true;
+  Image global = r.render(v, o).image;
+  EXPECT_EQ(one.data, again.data);
+  EXPECT_GT(max_difference(one, two), 1e-3);
+  EXPECT_GT(max_difference(one, fixed), 1e-3);
+  EXPECT_GT(max_difference(global, two), 1e-3);
+}
+
+TEST_F(Render, SplittingTheSamplesOverDispatchesOnlyRounds) {
+  Scene s = demo_scene();
+  Renderer r(device(), s, small_sky());
+  RenderOptions o;
+  o.width = o.height = 24;
+  const TableVariant& v = find_variant("sbn", 64);
+  RenderResult one = r.render(v, o);
+  o.samples_per_dispatch = 5;
+  RenderResult many = r.render(v, o);
+  EXPECT_EQ(one.dispatches, 1u);
+  EXPECT_EQ(many.dispatches, 13u);
+  EXPECT_LE(max_difference(one.image, many.image), 1e-5);
+  EXPECT_EQ(one.visibility_rays, many.visibility_rays);
+}
+
+// Every variant the build made renders the analytic sphere, and its points are the ones in
+// the .bin beside the header it was compiled with (tables/ for SBN).
+TEST_F(Render, EveryBuiltVariantRendersAndMatchesItsBin) {
+  Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f, 24, 12);
+  Renderer r(device(), s, constant_env(1.0f));
+  RenderOptions o;
+  o.width = o.height = 12;
+  o.camera = looking_at_origin(3.0f);
+  for (const TableVariant& v : table_variants()) {
+    std::string bin = std::string(v.header).substr(0, std::string(v.header).size() - 2) + ".bin";
+    TableLoad load = load_table(bin);
+    ASSERT_TRUE(load.ok()) << bin << ": " << load.message;
+    ASSERT_EQ(load.table.n, v.n) << v.name;
+    ASSERT_EQ(0, std::memcmp(load.table.xyz.data(), v.xyz, size_t(v.n) * 12)) << v.name;
+    if (v.n > 1024) continue;  // the reference is covered by the analytic test
+    // A sanity check of the set's path only: 32 random or Hammersley points integrate one
+    // cosine lobe to within about 20% (the tight checks are the analytic test above).
+    Image img = r.render(v, o).image;
+    float centre = img.at(6, 6, 0);
+    EXPECT_NEAR(centre, 0.8f, 0.8f * 0.3f) << v.name;
+  }
+}
+
+}  // namespace
+}  // namespace sbn::render::test
