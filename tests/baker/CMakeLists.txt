@@ -10,3 +10,7 @@ set_tests_properties(baker.sbn_bake_cli PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}"
 # floats equal to the .bin's bit for bit).
 add_test(NAME baker.committed_set_verifies
          COMMAND $<TARGET_FILE:sbn-table> verify ${PROJECT_SOURCE_DIR}/tables/manifest.json)
+
+add_test(NAME baker.sbn_bake_interrupt
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sbn_bake_interrupt_test.sh $<TARGET_FILE:sbn-bake> $<TARGET_FILE:sbn-table>)
+set_tests_properties(baker.sbn_bake_interrupt PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
