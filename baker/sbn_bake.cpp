@@ -80,6 +80,8 @@ int bake(int argc, char** argv) {
   for (uint32_t n : sizes) list += (list.empty() ? "" : " ") + std::to_string(n);
   std::fprintf(stderr, "sbn-bake: sizes %s\n", list.c_str());
 
+  DeviceSession session = open_device(args);
+  const Device& device = *session.device;
   // Fail on an unwritable directory before spending any time.
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
@@ -87,9 +89,6 @@ int bake(int argc, char** argv) {
   // Temporary files of a bake that was killed mid-write.
   for (const auto& f : std::filesystem::directory_iterator(out))
     if (f.path().filename().string().find(".tmp.") != std::string::npos) std::filesystem::remove(f.path());
-
-  DeviceSession session = open_device(args);
-  const Device& device = *session.device;
   nlohmann::json settings_json = {{"law", law_name(settings.law)},
                                   {"max_iterations", settings.max_iterations},
                                   {"tolerance", settings.tolerance},

@@ -79,9 +79,10 @@ Instance::~Instance() {
 
 VkBool32 Instance::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
                               const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
+  // Only the validation layer's findings count; the loader's general messages (drivers
+  // skipped or missing) are reported by the error the failing call throws.
+  if (!(types & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT)) return VK_FALSE;
   bool error = severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-  // The loader's own warnings (e.g. drivers skipped by VK_DRIVER_FILES) are not findings.
-  if (!error && !(types & VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT)) return VK_FALSE;
   if (error) {
     static_cast<Instance*>(self)->errors_++;
     g_process_errors++;

@@ -45,4 +45,8 @@ for spec in abc 0 4096..32 70000 32..64:0; do
 done
 "$bake" --sizes 32 --out /proc/no/such >/dev/null 2>"$dir/err"; [ $? -eq 2 ] || say "unwritable --out not exit 2"
 "$bake" --sizes 32 --bogus >/dev/null 2>&1; [ $? -eq 2 ] || say "unknown flag not exit 2"
+VK_DRIVER_FILES=/nonexistent/icd.json "$bake" --sizes 32 --out "$dir/nodev" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] || say "no Vulkan driver: exit $rc"
+grep -q "mesa-vulkan-drivers" "$dir/err" || say "no Vulkan driver: message lacks the package: $(cat "$dir/err")"
+[ -e "$dir/nodev" ] && say "no Vulkan driver: output directory created"
 exit $fail

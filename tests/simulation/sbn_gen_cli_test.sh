@@ -22,6 +22,7 @@ check_error "unknown option" --n 64 --bogus --out "$dir/p.txt"
 check_error "needs a value" --n 64 --out
 check_error "not a number" --n 64 --dt fast --out "$dir/p.txt"
 check_error "no Vulkan device" --n 64 --device no-such-gpu --out "$dir/p.txt"
+VK_DRIVER_FILES=/nonexistent/icd.json check_error "no Vulkan driver" --n 64 --out "$dir/p.txt"
 check_error "cannot write" --n 64 --method fibonacci --out "$dir/no/such/dir/p.txt"
 printf '1 0 0\n0 1\n' >"$dir/bad.txt"
 check_error "expected 3 columns" --n 2 --init "$dir/bad.txt" --out "$dir/p.txt"
