@@ -6,8 +6,18 @@
 
 layout(constant_id = 1) const uint LAW = 0u;      // 0 inverse square, 1 cosine (hemisphere), 2 cosine (all)
 layout(constant_id = 2) const uint TARGETS = 4u;  // particles per invocation: they share each x_j load
+// 0: 32-term blocks, Kahan outer sum (the default); 1: one running sum over j; 2: blocks,
+// plain outer sum. 1 and 2 exist only to measure what 0 buys (docs/numerics.md).
+layout(constant_id = 3) const uint SUMMATION = 0u;
+// 1: round off the kink of the inverse-square potential at the antipode over pc.antipode
+// (set only for N < 16, where the optima hold antipodal pairs; docs/numerics.md).
+layout(constant_id = 4) const uint ROUND_ANTIPODE = 0u;
 const uint MAX_TARGETS = 8u;
 const uint BLOCK = 32u;  // j terms summed per partial sum, before the compensated outer sum
+// Pairs with |c|^2 <= this (closer than 1e-12 rad to each other or to the antipode) have no
+// usable axis and contribute nothing, like c = 0 (kMinSin2 in params.h). Above it every
+// weight stays finite: 1/(theta^2 s) <= 1e36, and a term is at most 1e24.
+const float MIN_S2 = 1e-24;
 
 // theta = atan2(s, c) for s >= 0, without the device's atan2 (lavapipe's is off by up to
 // ~350 ULP): reduce to [0, 1] and use the degree-17 odd polynomial of Abramowitz & Stegun
@@ -22,7 +32,7 @@ float angle_between(float s, float c) {
   return c < 0.0 ? 3.1415926536 - r : r;
 }
 
-// Weight over |x_j x x_i| for one pair; 0 where the cross product vanishes (self,
+// Weight over |x_j x x_i| for one pair; 0 where the cross product (almost) vanishes (self,
 // coincident, antipodal: no defined axis). One sqrt and (inverse square) two divisions:
 // on lavapipe inversesqrt is itself a sqrt and a division.
 float weight_over_sin(float s2, float cosv) {
@@ -30,13 +40,17 @@ float weight_over_sin(float s2, float cosv) {
   float w_over_s;
   if (LAW == 0u) {
     float theta = angle_between(s, cosv);
-    w_over_s = 1.0 / (theta * theta * s);
+    // Near the antipode the axis flips while 1/theta^2 stays 1/pi^2: the potential has a
+    // kink there. Dividing by max(s, -cos * radius) instead of s scales the weight by
+    // s / radius within the radius of the antipode, and changes nothing elsewhere.
+    float s_far = ROUND_ANTIPODE != 0u ? max(s, -cosv * pc.antipode) : s;
+    w_over_s = 1.0 / (theta * theta * s_far);
   } else if (LAW == 1u) {
     w_over_s = max(cosv, 0.0) / s;
   } else {
     w_over_s = cosv / s;
   }
-  return s2 > 0.0 ? w_over_s : 0.0;
+  return s2 > MIN_S2 ? w_over_s : 0.0;
 }
 
 void main() {
@@ -53,10 +67,12 @@ void main() {
     comp[t] = vec3(0.0);
   }
 
-  for (uint j0 = 0u; j0 < pc.n; j0 += BLOCK) {
+  // SUMMATION 1: one block spanning all j, so part[] is the plain running sum.
+  uint stride = SUMMATION == 1u ? pc.n : BLOCK;
+  for (uint j0 = 0u; j0 < pc.n; j0 += stride) {
     vec3 part[MAX_TARGETS];
     for (uint t = 0u; t < TARGETS; ++t) part[t] = vec3(0.0);
-    uint j1 = min(j0 + BLOCK, pc.n);
+    uint j1 = SUMMATION == 1u ? pc.n : min(j0 + BLOCK, pc.n);
     for (uint j = j0; j < j1; ++j) {
       vec3 xj = pos[j].xyz;
       for (uint t = 0u; t < TARGETS; ++t) {
@@ -68,17 +84,26 @@ void main() {
     }
     // Kahan: the outer sum over blocks keeps float32 accuracy at large N.
     for (uint t = 0u; t < TARGETS; ++t) {
-      precise vec3 y = part[t] - comp[t];
-      precise vec3 s = total[t] + y;
-      comp[t] = (s - total[t]) - y;
-      total[t] = s;
+      if (SUMMATION == 0u) {
+        precise vec3 y = part[t] - comp[t];
+        precise vec3 s = total[t] + y;
+        comp[t] = (s - total[t]) - y;
+        total[t] = s;
+      } else {
+        total[t] += part[t];
+      }
     }
   }
 
   for (uint t = 0u; t < TARGETS; ++t) {
     uint i = first + t;
     if (i >= pc.n) break;
-    vec3 a_new = pc.qs2 * total[t];
+    // |a| capped at pc.accel_cap (direction kept): with it every product below and in
+    // move.comp stays finite for any valid qs, dt and N. Below the cap this is qs2 * total.
+    vec3 tt = total[t];
+    float m = max(max(abs(tt.x), abs(tt.y)), abs(tt.z));
+    float len_total = m > 0.0 ? m * length(tt / m) : 0.0;  // no overflow in the squares
+    vec3 a_new = (len_total * pc.qs2 > pc.accel_cap ? pc.accel_cap / len_total : pc.qs2) * total[t];
     if (pc.mode == MODE_INITIAL) {
       acc[i] = vec4(a_new, 0.0);
       vel[i] = vec4(0.0);

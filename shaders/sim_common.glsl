@@ -23,6 +23,8 @@ layout(push_constant) uniform Push {
   float damping;    // S
   float qs2;        // qs^2
   float tolerance;  // stop when the previous iteration moved nothing more than this
+  float accel_cap;  // |a| <= this (1e7 D / dt^2, see acceleration_cap in params.h)
+  float antipode;   // inverse square: far-side weight scaled by min(1, sin / this); 0 = off
 } pc;
 
 const uint MODE_ITERATE = 0u;

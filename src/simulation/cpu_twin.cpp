@@ -6,32 +6,36 @@
 
 namespace sbn {
 
-std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs) {
+std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs, double cap, double antipode) {
   const long n = long(x.size());
   std::vector<glm::dvec3> a(n);
   const double q2 = qs * qs;
-#pragma omp parallel for schedule(static)
+  // Threads only where there is work for them: below that the fork costs more than the loop.
+#pragma omp parallel for schedule(static) if (n >= 128)
   for (long i = 0; i < n; ++i) {
     glm::dvec3 sum(0.0);
     for (long j = 0; j < n; ++j) {
       glm::dvec3 c = glm::cross(x[j], x[i]);
       double s2 = glm::dot(c, c);
-      if (!(s2 > 0.0)) continue;
+      if (!(s2 > kMinSin2)) continue;  // no usable axis (as in accel.comp)
       double s = std::sqrt(s2);
       double cosv = glm::dot(x[i], x[j]);
-      double w;
+      double w, sd = s;
       switch (law) {
         case Law::InverseSquare: {
           double theta = std::atan2(s, cosv);
           w = 1.0 / (theta * theta);
+          if (antipode > 0.0) sd = std::max(s, -cosv * antipode);  // rounds the antipodal kink
           break;
         }
         case Law::Cosine: w = std::max(cosv, 0.0); break;
         default: w = cosv; break;
       }
-      sum += c * (w / s);
+      sum += c * (w / sd);
     }
-    a[i] = q2 * sum;
+    // Same cap as the shader: |a| <= cap (acceleration_cap), direction kept.
+    double t = glm::length(sum);
+    a[i] = (t * q2 > cap ? cap / t : q2) * sum;
   }
   return a;
 }
@@ -48,14 +52,15 @@ glm::dvec3 rotate_by_axis(const glm::dvec3& x, const glm::dvec3& d) {
   return r / std::sqrt(glm::dot(r, r));
 }
 
-CpuSimulation::CpuSimulation(const SimParams& params, Points start)
+CpuSimulation::CpuSimulation(const SimParams& params, const Points& start)
     : p_(params),
       qs_(params.qs > 0 ? params.qs : default_qs(uint32_t(start.size()), params.law)),
-      x_(std::move(start)),
-      w_(x_.size(), glm::dvec3(0.0)),
       last_max_step_(std::numeric_limits<double>::infinity()) {
-  validate(p_, uint32_t(x_.size()));
-  a_ = cpu_accelerations(x_, p_.law, qs_);
+  validate(p_, uint32_t(start.size()));
+  x_ = prepare_start(start, &start_report_);
+  w_.assign(x_.size(), glm::dvec3(0.0));
+  antipode_ = antipode_radius(p_, uint32_t(x_.size()), qs_);
+  a_ = cpu_accelerations(x_, p_.law, qs_, acceleration_cap(p_), antipode_);
 }
 
 RunResult CpuSimulation::run(uint32_t iterations) {
@@ -78,7 +83,7 @@ RunResult CpuSimulation::run(uint32_t iterations) {
       x_[i] = rotate_by_axis(x_[i], d);
       max_step = std::max(max_step, len);
     }
-    auto a_new = cpu_accelerations(x_, p_.law, qs_);
+    auto a_new = cpu_accelerations(x_, p_.law, qs_, acceleration_cap(p_), antipode_);
     for (size_t i = 0; i < x_.size(); ++i) {
       glm::dvec3 w = p_.damping * w_[i] + 0.5 * (a_[i] + a_new[i]) * dt;
       double len = std::sqrt(glm::dot(w, w));

@@ -1,6 +1,7 @@
 #pragma once
 // Double-precision reference of the simulation: the same force laws and the same
 // integrator as shaders/accel.comp and shaders/move.comp, used to check them.
+#include <limits>
 #include <vector>
 
 #include "sets/point_set.h"
@@ -9,9 +10,13 @@
 namespace sbn {
 
 // a_i = qs^2 * sum_{j != i} w(theta_ij) * normalize(x_j x x_i), theta from atan2(|x_j x x_i|, x_j.x_i).
-// Pairs with x_j x x_i == 0 (the particle itself, coincident or exactly antipodal points)
-// have no defined axis and contribute nothing.
-std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs);
+// Inverse-square law with antipode > 0 (antipode_radius()): w / sin(theta) becomes
+// w / max(sin(theta), -cos(theta) * antipode). |a_i| capped at `cap` (the runs pass
+// acceleration_cap(params)). Pairs with |x_j x x_i|^2 <= kMinSin2 (the particle itself,
+// coincident or antipodal points) have no usable axis and contribute nothing.
+std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs,
+                                          double cap = std::numeric_limits<double>::infinity(),
+                                          double antipode = 0.0);
 
 // Rotates x about the axis d by the angle |d| (Rodrigues, with series for sin and cos so
 // the shader and the twin agree), then renormalises.
@@ -19,12 +24,16 @@ glm::dvec3 rotate_by_axis(const glm::dvec3& x, const glm::dvec3& d);
 
 class CpuSimulation {
  public:
-  CpuSimulation(const SimParams& params, Points start);
+  // The start goes through prepare_start() (degenerate starts are jittered, bad ones throw).
+  CpuSimulation(const SimParams& params, const Points& start);
   // Runs Algorithm 1 until max_iterations or until an iteration moves no particle more
   // than the tolerance; can be called again to continue.
   RunResult run(uint32_t iterations);
   const Points& positions() const { return x_; }
   const std::vector<glm::dvec3>& accelerations() const { return a_; }
+  const StartReport& start_report() const { return start_report_; }
+  double qs() const { return qs_; }
+  double antipode() const { return antipode_; }
 
  private:
   SimParams p_;
@@ -32,6 +41,8 @@ class CpuSimulation {
   Points x_;
   std::vector<glm::dvec3> w_, a_;
   double last_max_step_;
+  double antipode_ = 0.0;
+  StartReport start_report_;
 };
 
 }  // namespace sbn

@@ -29,13 +29,14 @@ uint32_t local_size_for(uint32_t items) {
 }
 }  // namespace
 
-GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, const Points& start,
-                             uint32_t iterations_per_submit)
+GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, const Points& start_given,
+                             uint32_t iterations_per_submit, Summation summation)
     : device_(device),
       p_(params),
-      n_(uint32_t(start.size())),
+      n_(uint32_t(start_given.size())),
       batch_(std::max(1u, iterations_per_submit)),
       qs_(params.qs > 0 ? params.qs : default_qs(n_, params.law)),
+      antipode_(antipode_radius(params, n_, qs_)),
       move_local_(local_size_for(n_)),
       accel_local_(local_size_for((n_ + kTargets - 1) / kTargets)),
       pos_(device, sizeof(float) * 4 * std::max(n_, 1u)),
@@ -44,11 +45,13 @@ GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, cons
       steps_(device, sizeof(uint32_t) * (batch_ + 1)),
       move_(device, sbn_move_spv, sizeof(sbn_move_spv), 4, sizeof(Push), {move_local_}),
       accel_(device, sbn_accel_spv, sizeof(sbn_accel_spv), 4, sizeof(Push),
-             {accel_local_, uint32_t(params.law), kTargets}),
+             {accel_local_, uint32_t(params.law), kTargets, uint32_t(summation),
+              uint32_t(antipode_ > 0.0 && params.law == Law::InverseSquare)}),
       cmd_(device),
       timestamps_(device, 2),
       carried_step_(std::numeric_limits<float>::infinity()) {
   validate(p_, n_);
+  const Points start = prepare_start(start_given, &start_report_);
   move_.bind({&pos_, &vel_, &acc_, &steps_});
   accel_.bind({&pos_, &vel_, &acc_, &steps_});
   float* x = pos_.as<float>();
@@ -62,8 +65,16 @@ GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, cons
 }
 
 GpuSimulation::Push GpuSimulation::push(uint32_t slot, uint32_t mode) const {
-  return {n_, slot, mode, float(p_.dt), float(p_.max_step), float(p_.damping), float(qs_ * qs_),
-          float(p_.tolerance)};
+  return {n_,
+          slot,
+          mode,
+          float(p_.dt),
+          float(p_.max_step),
+          float(p_.damping),
+          float(qs_ * qs_),
+          float(p_.tolerance),
+          float(std::min(acceleration_cap(p_), 1e30)),
+          float(antipode_)};
 }
 
 uint32_t GpuSimulation::move_groups() const { return (n_ + move_local_ - 1) / move_local_; }

@@ -15,16 +15,28 @@
 
 namespace sbn {
 
+// How accel.comp sums the N pair terms of one particle (a specialization constant). Only
+// BlockedKahan is used by the tools; the others exist to measure what it buys
+// (docs/numerics.md).
+enum class Summation : uint32_t {
+  BlockedKahan = 0,  // 32-term partial sums, added with Kahan compensation (default)
+  Plain = 1,         // one float32 running sum over j
+  Blocked = 2,       // 32-term partial sums, added plainly
+};
+
 class GpuSimulation {
  public:
-  // Uploads the start, computes the initial accelerations (velocities start at 0).
+  // Uploads the start (after prepare_start(): degenerate starts are jittered, bad ones
+  // throw), computes the initial accelerations (velocities start at 0).
   GpuSimulation(const Device& device, const SimParams& params, const Points& start,
-                uint32_t iterations_per_submit = 64);
+                uint32_t iterations_per_submit = 64, Summation summation = Summation::BlockedKahan);
   // Runs up to `iterations` more iterations, stopping early on convergence.
   RunResult run(uint32_t iterations);
   Points positions() const;
   std::vector<glm::dvec3> accelerations() const;
   double qs() const { return qs_; }
+  const StartReport& start_report() const { return start_report_; }
+  double antipode() const { return antipode_; }
   // Dispatch shape of the all-pairs kernel (for reports).
   uint32_t accel_local_size() const { return accel_local_; }
   uint32_t targets_per_invocation() const { return kTargets; }
@@ -32,7 +44,7 @@ class GpuSimulation {
  private:
   struct Push {
     uint32_t n, slot, mode;
-    float dt, max_step, damping, qs2, tolerance;
+    float dt, max_step, damping, qs2, tolerance, accel_cap, antipode;
   };
   static constexpr uint32_t kTargets = 8;
   void record_initial();
@@ -43,13 +55,14 @@ class GpuSimulation {
   const Device& device_;
   SimParams p_;
   uint32_t n_, batch_;
-  double qs_;
+  double qs_, antipode_;
   uint32_t move_local_, accel_local_;
   Buffer pos_, vel_, acc_, steps_;
   ComputePipeline move_, accel_;
   Commands cmd_;
   Timestamps timestamps_;
   float carried_step_;  // largest displacement of the last iteration run (+inf before any)
+  StartReport start_report_;
 };
 
 }  // namespace sbn

@@ -1,8 +1,12 @@
 #pragma once
-// Parameters of the paper's particle simulation (Wong & Wong 2018, Algorithm 1).
+// Parameters of the paper's particle simulation (Wong & Wong 2018, Algorithm 1), and the
+// checks every run's inputs go through (both engines): validate() for the parameters,
+// prepare_start() for the starting points. docs/numerics.md says why each guard exists.
 #include <cstdint>
 #include <string>
 #include <string_view>
+
+#include "sets/point_set.h"
 
 namespace sbn {
 
@@ -26,13 +30,75 @@ struct SimParams {
   uint32_t max_iterations = 2000;
   // Stop once no particle moved more than this (rad) in one iteration; 0 = never.
   double tolerance = 0.0;
+  // Inverse-square law only: pairs within this radius (in sin theta) of the antipode get
+  // their weight scaled by about sin(theta)/radius, which rounds off the kink of the
+  // potential there (docs/numerics.md). < 0: automatic, on for N < kTinyN only; 0: off.
+  double antipode_radius = -1.0;
 };
 
-// The charge used when none is given (see docs/simulation.md for how it was chosen).
+// Below this N the known optima (octahedron, icosahedron, bipyramids) hold exactly
+// antipodal pairs; such runs get their own charge and the antipode rounding.
+inline constexpr uint32_t kTinyN = 16;
+inline constexpr double kTinyQs = 30.0;
+
+// The charge used when none is given: 10 (1024/N)^0.625 for N >= kTinyN (see
+// docs/simulation.md for how it was chosen), kTinyQs below (docs/numerics.md).
 double default_qs(uint32_t n, Law law);
+
+// The antipode radius a run uses (see SimParams::antipode_radius): the given one, or for
+// the automatic setting (qs dt)^2 clamped to [1e-5, 1e-2] when N < kTinyN and the law is
+// inverse-square, else 0. (qs dt)^2 keeps the rounded well's stiffness times dt^2 at
+// 1/pi^2, well inside the integrator's stable range.
+double antipode_radius(const SimParams& p, uint32_t n, double qs);
+
+// Ranges validate() accepts: qs^2 and the products below must stay finite in float32.
+inline constexpr double kMaxQs = 1e15;
+inline constexpr double kMinDt = 1e-12, kMaxDt = 1e6;
 
 // Throws std::invalid_argument naming the bad field.
 void validate(const SimParams& p, uint32_t n);
+
+// ---- Numerical guards shared by the shaders and the CPU twin (docs/numerics.md) ----
+// Pairs with |x_j x x_i|^2 <= kMinSin2 (closer than 1e-12 rad to each other or to the
+// antipode) have no usable axis and contribute nothing, like an exact zero; above it every
+// float32 weight is finite. Mirrored in shaders/accel.comp.
+inline constexpr double kMinSin2 = 1e-24;
+// |a| is capped at kAccelCapSteps * D / dt^2, where the a dt^2/2 term of one move is already
+// 5e6 times the step limit D (the move saturates at D either way); keeps every float32
+// product in both shaders finite for any valid qs, dt and N.
+inline constexpr double kAccelCapSteps = 1e7;
+double acceleration_cap(const SimParams& p);
+
+// ---- Degenerate starts (docs/numerics.md) ----
+// Pairs closer than this (chord, rad) count as coincident; a start whose points all lie
+// within this of one great circle (N >= 4) counts as planar.
+inline constexpr double kStartResolution = 1e-6;
+
+struct StartReport {
+  uint32_t close_points = 0;  // points that had a neighbour closer than kStartResolution
+  bool great_circle = false;  // N >= 4 and all points within kStartResolution of a great circle
+  uint32_t jittered = 0;      // points moved (all of them for a great circle)
+  uint32_t rounds = 0;        // jitter rounds run (0: start used as given)
+  double jitter = 0.0;        // radius of the tangent offset, rad
+  bool changed() const { return rounds > 0; }
+};
+
+// The start both engines simulate: the given points (renormalised only if |x|^2 is off 1 by
+// more than 1e-6, so float32 inputs pass bit for bit), unless the start is degenerate.
+// Coincident points (chord < kStartResolution, including exact duplicates, which the force
+// cannot separate: x_j x x_i = 0) are each moved by a deterministic pseudo-random tangent
+// offset of radius start_jitter(N); if the points all lie on one great circle (N >= 4, an
+// equilibrium the dynamics cannot leave) every point is. The offsets depend only on the
+// point index and the round, so the same start always gives the same bits. Re-checked after
+// each round (at most 4). Throws std::invalid_argument for N < 2, a non-finite coordinate or
+// a zero vector, and std::runtime_error if 4 rounds leave the start degenerate.
+Points prepare_start(const Points& start, StartReport* report = nullptr);
+// max(1e-4, 10 * kStartResolution * sqrt(N)) rad: far above float32 resolution, and wide
+// enough that N points jittered from one spot are rarely closer than kStartResolution.
+double start_jitter(uint32_t n);
+// One line for logs, e.g. "start: 12 coincident points; 12 points jittered by up to
+// 1.0e-04 rad (1 round)".
+std::string describe(const StartReport& r);
 
 enum class StopReason { IterationLimit, Converged };
 std::string_view stop_reason_name(StopReason r);
