@@ -102,12 +102,14 @@ int gen(int argc, char** argv) {
     if (engine == "gpu") {
       DeviceSession s = open_device(args);
       GpuSimulation sim(*s.device, p, start);
+      if (sim.start_report().jittered) std::fprintf(stderr, "sbn-gen: %s\n", describe(sim.start_report()).c_str());
       r = sim.run(p.max_iterations);
       points = sim.positions();
       device_name = s.device->name();
       qs = sim.qs();
     } else {
       CpuSimulation sim(p, start);
+      if (sim.start_report().jittered) std::fprintf(stderr, "sbn-gen: %s\n", describe(sim.start_report()).c_str());
       r = sim.run(p.max_iterations);
       points = sim.positions();
       device_name = "cpu-twin (double)";
