@@ -1,0 +1,215 @@
+// One compilation of the native reference; bench/CMakeLists.txt builds this file once per
+// variant with different instruction-set flags and defines SBN_VARIANT (symbol),
+// SBN_VARIANT_NAME and SBN_VARIANT_FLAGS. Everything else is in an anonymous namespace, so
+// the variants never share a (differently compiled) function.
+//
+// The arithmetic is shaders/accel.comp's and shaders/move.comp's, operation for operation,
+// in float32, with no fused multiply-add (the project builds with -ffp-contract=off and
+// lavapipe does not fuse either):
+//   d = x_j - x_i, c = cross(d, x_i), s2 = dot(c, c), s = sqrt(s2), cos = dot(x_i, x_j);
+//   inverse square: theta = max(own atan2 (A&S 4.4.49), 1e-6), w/s = 1 / (theta * theta * s);
+//   cosine: w/s = max(cos, 0) / s; cosine-all: w/s = cos / s; 0 where s2 == 0;
+//   32 terms per partial sum, partial sums added with Kahan compensation;
+//   a = (|total| * qs2 > cap ? cap / |total| : qs2) * total.
+// Each SIMD lane is one target i and adds its j terms in the shader's order, so a lane
+// computes what one shader invocation computes.
+#include <cstdint>
+
+#include "native_kernel.h"
+
+#ifndef SBN_VARIANT
+#error "define SBN_VARIANT, SBN_VARIANT_NAME and SBN_VARIANT_FLAGS"
+#endif
+
+namespace sbn::bench {
+namespace {
+
+constexpr uint32_t kBlock = 32;       // accel.comp's BLOCK
+constexpr float kMinTheta = 1e-6f;    // accel.comp's MIN_THETA (kMinTheta in params.h)
+#ifndef SBN_TILE
+#define SBN_TILE 32
+#endif
+constexpr int kTile = SBN_TILE;  // targets per tile (SIMD lanes x unroll)
+
+inline float fmin_(float a, float b) { return b < a ? b : a; }  // GLSL min(a, b)
+inline float fmax_(float a, float b) { return a < b ? b : a; }  // GLSL max(a, b)
+inline float fabs_(float a) { return __builtin_fabsf(a); }
+inline float fsqrt_(float a) { return __builtin_sqrtf(a); }
+inline uint32_t umin_(uint32_t a, uint32_t b) { return b < a ? b : a; }
+
+// accel.comp's angle_between: atan2(s, c) for s >= 0.
+inline float angle_between(float s, float c) {
+  float ac = fabs_(c);
+  float t = fmin_(s, ac) / fmax_(s, ac);
+  float t2 = t * t;
+  float p = t * (1.0f + t2 * (-0.3333314528f + t2 * (0.1999355085f + t2 * (-0.1420889944f + t2 * (0.1065626393f +
+            t2 * (-0.0752896400f + t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
+  float r = s > ac ? 1.5707963268f - p : p;
+  return c < 0.0f ? 3.1415926536f - r : r;
+}
+
+template <uint32_t LAW>
+inline float weight_over_sin(float s2, float cosv) {
+  float s = fsqrt_(s2);
+  float w_over_s;
+  if constexpr (LAW == 0u) {
+    float theta = fmax_(angle_between(s, cosv), kMinTheta);
+    w_over_s = 1.0f / (theta * theta * s);
+  } else if constexpr (LAW == 1u) {
+    w_over_s = fmax_(cosv, 0.0f) / s;
+  } else {
+    w_over_s = cosv / s;
+  }
+  return s2 > 0.0f ? w_over_s : 0.0f;
+}
+
+// Targets i0 .. i0 + kTile - 1 (clamped to n - 1 like the shader, stored only when < n).
+template <uint32_t LAW>
+void accel_tile(const float* __restrict x, const float* __restrict y, const float* __restrict z, uint32_t n,
+                uint32_t i0, float qs2, float cap, float* __restrict ax, float* __restrict ay, float* __restrict az) {
+  alignas(64) float xi[kTile], yi[kTile], zi[kTile];
+  alignas(64) float tx[kTile], ty[kTile], tz[kTile], cx[kTile], cy[kTile], cz[kTile];
+  for (int t = 0; t < kTile; ++t) {
+    uint32_t k = umin_(i0 + uint32_t(t), n - 1u);
+    xi[t] = x[k];
+    yi[t] = y[k];
+    zi[t] = z[k];
+    tx[t] = ty[t] = tz[t] = 0.0f;
+    cx[t] = cy[t] = cz[t] = 0.0f;
+  }
+  for (uint32_t j0 = 0; j0 < n; j0 += kBlock) {
+    alignas(64) float px[kTile], py[kTile], pz[kTile];
+    for (int t = 0; t < kTile; ++t) px[t] = py[t] = pz[t] = 0.0f;
+    const uint32_t j1 = umin_(j0 + kBlock, n);
+    for (uint32_t j = j0; j < j1; ++j) {
+      const float xj = x[j], yj = y[j], zj = z[j];
+#pragma omp simd aligned(xi, yi, zi, px, py, pz : 64)
+      for (int t = 0; t < kTile; ++t) {
+        const float dx = xj - xi[t], dy = yj - yi[t], dz = zj - zi[t];
+        // cross(d, x_i)
+        const float ccx = dy * zi[t] - dz * yi[t];
+        const float ccy = dz * xi[t] - dx * zi[t];
+        const float ccz = dx * yi[t] - dy * xi[t];
+        const float s2 = ccx * ccx + ccy * ccy + ccz * ccz;
+        const float cosv = xi[t] * xj + yi[t] * yj + zi[t] * zj;
+        const float w = weight_over_sin<LAW>(s2, cosv);
+        px[t] += ccx * w;
+        py[t] += ccy * w;
+        pz[t] += ccz * w;
+      }
+    }
+    // Kahan, as the shader's `precise` block (no reassociation: no -ffast-math here).
+#pragma omp simd aligned(tx, ty, tz, cx, cy, cz, px, py, pz : 64)
+    for (int t = 0; t < kTile; ++t) {
+      float yx = px[t] - cx[t], sx = tx[t] + yx;
+      cx[t] = (sx - tx[t]) - yx;
+      tx[t] = sx;
+      float yy = py[t] - cy[t], sy = ty[t] + yy;
+      cy[t] = (sy - ty[t]) - yy;
+      ty[t] = sy;
+      float yz = pz[t] - cz[t], sz = tz[t] + yz;
+      cz[t] = (sz - tz[t]) - yz;
+      tz[t] = sz;
+    }
+  }
+  for (int t = 0; t < kTile; ++t) {
+    uint32_t i = i0 + uint32_t(t);
+    if (i >= n) break;
+    float len = fsqrt_(tx[t] * tx[t] + ty[t] * ty[t] + tz[t] * tz[t]);
+    float f = len * qs2 > cap ? cap / len : qs2;
+    ax[i] = f * tx[t];
+    ay[i] = f * ty[t];
+    az[i] = f * tz[t];
+  }
+}
+
+template <uint32_t LAW>
+void accelerate_law(const NativeState& s, float* ax, float* ay, float* az) {
+  const long tiles = long((s.n + kTile - 1) / kTile);
+  // Dynamic: like lavapipe handing workgroups to its threads, and robust when another
+  // process takes a core for a while (a static split then waits for the slow thread).
+#pragma omp parallel for schedule(dynamic, 1)
+  for (long k = 0; k < tiles; ++k)
+    accel_tile<LAW>(s.x.data(), s.y.data(), s.z.data(), s.n, uint32_t(k) * kTile, s.qs2, s.cap, ax, ay, az);
+}
+
+void accelerate(const NativeState& s, float* ax, float* ay, float* az) {
+  switch (s.law) {
+    case 0: accelerate_law<0>(s, ax, ay, az); break;
+    case 1: accelerate_law<1>(s, ax, ay, az); break;
+    default: accelerate_law<2>(s, ax, ay, az); break;
+  }
+}
+
+// sim_common.glsl's rotate_by_axis, in float.
+inline void rotate_by_axis(float& x, float& y, float& z, float dx, float dy, float dz, float phi) {
+  if (phi <= 0.0f) return;
+  float phi2 = phi * phi;
+  float kx = dx / phi, ky = dy / phi, kz = dz / phi;
+  float s = phi * (1.0f - phi2 / 6.0f * (1.0f - phi2 / 20.0f * (1.0f - phi2 / 42.0f)));
+  float omc = phi2 / 2.0f * (1.0f - phi2 / 12.0f * (1.0f - phi2 / 30.0f));
+  float kdx = kx * x + ky * y + kz * z;
+  float c = 1.0f - omc;
+  // cross(k, x)
+  float qx = ky * z - kz * y, qy = kz * x - kx * z, qz = kx * y - ky * x;
+  float rx = x * c + qx * s + kx * (kdx * omc);
+  float ry = y * c + qy * s + ky * (kdx * omc);
+  float rz = z * c + qz * s + kz * (kdx * omc);
+  float inv = 1.0f / fsqrt_(rx * rx + ry * ry + rz * rz);
+  x = rx * inv;
+  y = ry * inv;
+  z = rz * inv;
+}
+
+float iterate(NativeState& s) {
+  const long n = long(s.n);
+  const float dt = s.dt, max_step = s.max_step, h = 0.5f * dt * dt;
+  float largest = 0.0f;
+  // Step 1 (move.comp). The O(N) steps run on one thread (vectorised): at these N they cost
+  // less than another fork-join would.
+#pragma omp simd reduction(max : largest)
+  for (long i = 0; i < n; ++i) {
+    float dx = s.vx[i] * dt + s.ax[i] * h, dy = s.vy[i] * dt + s.ay[i] * h, dz = s.vz[i] * dt + s.az[i] * h;
+    float len = fsqrt_(dx * dx + dy * dy + dz * dz);
+    if (len > max_step) {
+      float f = max_step / len;
+      dx *= f;
+      dy *= f;
+      dz *= f;
+      len = max_step;
+    }
+    rotate_by_axis(s.x[i], s.y[i], s.z[i], dx, dy, dz, len);
+    largest = fmax_(largest, len);
+  }
+  // Step 2 (accel.comp, all pairs).
+  accelerate(s, s.nx.data(), s.ny.data(), s.nz.data());
+  // Step 3 (the tail of accel.comp).
+  const float half_dt = 0.5f * dt, wmax = max_step / dt;
+#pragma omp simd
+  for (long i = 0; i < n; ++i) {
+    float wx = s.damping * s.vx[i] + half_dt * (s.ax[i] + s.nx[i]);
+    float wy = s.damping * s.vy[i] + half_dt * (s.ay[i] + s.ny[i]);
+    float wz = s.damping * s.vz[i] + half_dt * (s.az[i] + s.nz[i]);
+    float len = fsqrt_(wx * wx + wy * wy + wz * wz);
+    if (len > wmax) {
+      float f = wmax / len;
+      wx *= f;
+      wy *= f;
+      wz *= f;
+    }
+    s.vx[i] = wx;
+    s.vy[i] = wy;
+    s.vz[i] = wz;
+  }
+  s.ax.swap(s.nx);
+  s.ay.swap(s.ny);
+  s.az.swap(s.nz);
+  return largest;
+}
+
+}  // namespace
+
+extern const NativeKernel SBN_VARIANT;
+const NativeKernel SBN_VARIANT = {SBN_VARIANT_NAME, SBN_VARIANT_FLAGS, &accelerate, &iterate};
+
+}  // namespace sbn::bench

@@ -1,0 +1,412 @@
+// sbn-speed: times one simulation iteration (move + all-pairs acceleration + velocity update)
+// on a Vulkan device through GpuSimulation, and the same float32 arithmetic as native C++
+// (bench/native_kernel.cpp), interleaved so that machine noise hits both. See docs/speed.md.
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/args.h"
+#include "cli/device_options.h"
+#include "interference.h"
+#include "native_kernel.h"
+#include "sets/basic_sets.h"
+#include "simulation/cpu_twin.h"
+#include "simulation/gpu_simulation.h"
+#include "util/atomic_file.h"
+
+namespace {
+
+using namespace sbn;
+using namespace sbn::bench;
+using Clock = std::chrono::steady_clock;
+
+const char* kHelp =
+    "usage: sbn-speed [options]\n"
+    "\n"
+    "Times one simulation iteration (move + all-pairs acceleration + velocity update) on the\n"
+    "Vulkan device (GpuSimulation, timestamp queries) and in a native C++ loop of the same\n"
+    "float32 arithmetic (SoA, omp simd over targets, OpenMP over all cores), for the\n"
+    "inverse-square and cosine laws, then the cost curve of the default law over N.\n"
+    "\n"
+    "  --sizes LIST         N of the main table (default 1024,4096,16384)\n"
+    "  --curve LIST         N of the cost curve (default 256,512,1024,2048,4096,8192,16384;\n"
+    "                       'none' skips it)\n"
+    "  --reps R             repetitions per measurement, median reported (default 5)\n"
+    "  --target-ms T        wall time each repetition aims at per side (default 200)\n"
+    "  --retries K          repeat a repetition up to K times while other processes use the\n"
+    "                       CPU (more than 2 ticks + 5%, from /proc/stat; default 4, at\n"
+    "                       most 60 s of repeated repetitions in all)\n"
+    "  --native-variants    also time the native loop built with -mprefer-vector-width=512\n"
+    "                       and with -mno-avx512f (AVX2: 16 vector registers, no masks)\n"
+    "  --out FILE           also write the results as markdown\n"
+    "  --verbose            print every repetition's times to stderr\n";
+
+struct Side {
+  std::vector<double> ms;  // per repetition, ms per iteration
+  double median() const {
+    std::vector<double> v = ms;
+    std::sort(v.begin(), v.end());
+    size_t m = v.size() / 2;
+    return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+  }
+  double min() const { return *std::min_element(ms.begin(), ms.end()); }
+};
+
+struct Row {
+  uint32_t n;
+  Law law;
+  uint32_t gpu_iters, native_iters;
+  Side gpu, gpu_wall, native;
+  std::vector<Side> variants;  // kNativeWidth512, kNativeAvx2 when asked
+};
+
+std::vector<uint32_t> parse_sizes(const std::string& text, const char* option) {
+  std::vector<uint32_t> out;
+  if (text == "none") return out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    unsigned long v = std::strtoul(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || v < 2 || v > (1u << 20))
+      throw UsageError(std::string("--") + option + ": '" + item + "' is not a size in 2..1048576");
+    out.push_back(uint32_t(v));
+  }
+  if (out.empty()) throw UsageError(std::string("--") + option + " is empty");
+  return out;
+}
+
+std::vector<float> to_float_xyz(const Points& p) {
+  std::vector<float> v(3 * p.size());
+  for (size_t i = 0; i < p.size(); ++i) {
+    v[3 * i] = float(p[i].x);
+    v[3 * i + 1] = float(p[i].y);
+    v[3 * i + 2] = float(p[i].z);
+  }
+  return v;
+}
+
+SimParams params_for(Law law) {
+  SimParams p;
+  p.law = law;
+  p.tolerance = 0.0;  // never stops early: every iteration does the full work
+  return p;
+}
+
+void native_setup(NativeState& s, const NativeKernel& k, const Points& start, Law law, double qs) {
+  native_init(s, k, to_float_xyz(start), params_for(law), qs);
+}
+
+double time_native(NativeState& s, const NativeKernel& k, uint32_t iters) {
+  auto t0 = Clock::now();
+  for (uint32_t i = 0; i < iters; ++i) k.iterate(s);
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+uint32_t iterations_for(double seconds_per_iteration, double target_s) {
+  double k = std::ceil(target_s / std::max(seconds_per_iteration, 1e-9));
+  return uint32_t(std::clamp(k, 1.0, 1e6));
+}
+
+QuietStats g_quiet;
+int g_max_retries = 4;
+bool g_verbose = false;
+
+// One (N, law) measurement: construct, warm up (lavapipe compiles shaders at the first
+// dispatch), size the repetitions, then alternate Vulkan and native repetitions.
+Row measure(const Device& device, uint32_t n, Law law, int reps, double target_s, bool variants, bool with_native) {
+  Row row{n, law, 0, 0, {}, {}, {}, {}};
+  Points start = random_points(n, 1);
+  GpuSimulation gpu(device, params_for(law), start);
+  const Points gpu_start = gpu.positions();  // native starts from the device's float32 positions
+  gpu.run(2);  // warm-up
+  // The faster of two single iterations sizes the repetitions (one can be disturbed).
+  double g1 = std::min(gpu.run(1).device_seconds, gpu.run(1).device_seconds);
+  row.gpu_iters = iterations_for(g1, target_s);
+
+  std::vector<const NativeKernel*> kernels;
+  if (with_native) kernels.push_back(&kNativeMarchNative);
+  if (with_native && variants) {
+    kernels.push_back(&kNativeWidth512);
+    kernels.push_back(&kNativeAvx2);
+  }
+  std::vector<NativeState> states(kernels.size());
+  std::vector<uint32_t> native_iters(kernels.size());
+  for (size_t v = 0; v < kernels.size(); ++v) {
+    native_setup(states[v], *kernels[v], gpu_start, law, gpu.qs());
+    time_native(states[v], *kernels[v], 1);  // warm-up (threads, pages)
+    double c1 = std::min(time_native(states[v], *kernels[v], 1), time_native(states[v], *kernels[v], 1));
+    native_iters[v] = iterations_for(c1, target_s);
+  }
+  row.native_iters = kernels.empty() ? 0 : native_iters[0];
+  row.variants.resize(kernels.empty() ? 0 : kernels.size() - 1);
+
+  auto run_gpu = [&] {
+    double wall_ms = 0.0;
+    double ms = quiet_run(
+        [&] {
+          auto t0 = Clock::now();
+          RunResult r = gpu.run(row.gpu_iters);
+          wall_ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count() / r.iterations;
+          return 1e3 * r.device_seconds / r.iterations;
+        },
+        g_quiet, g_max_retries);
+    row.gpu.ms.push_back(ms);
+    row.gpu_wall.ms.push_back(wall_ms);
+  };
+  auto run_native = [&] {
+    for (size_t v = 0; v < kernels.size(); ++v) {
+      double ms = quiet_run([&] { return 1e3 * time_native(states[v], *kernels[v], native_iters[v]) / native_iters[v]; },
+                            g_quiet, g_max_retries);
+      (v == 0 ? row.native : row.variants[v - 1]).ms.push_back(ms);
+    }
+  };
+  for (int r = 0; r < reps; ++r) {
+    if (r % 2 == 0) {
+      run_gpu();
+      run_native();
+    } else {
+      run_native();
+      run_gpu();
+    }
+  }
+  if (g_verbose) {
+    std::fprintf(stderr, "N=%u %s: Vulkan ms", n, std::string(law_name(law)).c_str());
+    for (double v : row.gpu.ms) std::fprintf(stderr, " %.3f", v);
+    std::fprintf(stderr, "; native ms");
+    for (double v : row.native.ms) std::fprintf(stderr, " %.3f", v);
+    std::fprintf(stderr, "\n");
+  }
+  return row;
+}
+
+struct TwinCheck {
+  Law law;
+  double native_vs_twin, vulkan_vs_twin, native_vs_vulkan;
+};
+
+double rel_diff(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& ref) {
+  double worst = 0.0, scale = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    worst = std::max(worst, glm::length(a[i] - ref[i]));
+    scale = std::max(scale, glm::length(ref[i]));
+  }
+  return worst / scale;
+}
+
+// The native loop against the double-precision twin (and the Vulkan path) on the same
+// float32 positions: a_i at the start, max |a - a_ref| / max |a_ref|.
+TwinCheck twin_check(const Device& device, uint32_t n, Law law) {
+  GpuSimulation gpu(device, params_for(law), random_points(n, 1));
+  Points f = gpu.positions();  // the float32 positions the device holds
+  NativeState s;
+  native_init(s, kNativeMarchNative, to_float_xyz(f), params_for(law), gpu.qs());
+  std::vector<glm::dvec3> native(n);
+  for (uint32_t i = 0; i < n; ++i) native[i] = glm::dvec3(s.ax[i], s.ay[i], s.az[i]);
+  std::vector<glm::dvec3> twin = cpu_accelerations(f, law, gpu.qs(), acceleration_cap(params_for(law)));
+  std::vector<glm::dvec3> vulkan = gpu.accelerations();
+  return {law, rel_diff(native, twin), rel_diff(vulkan, twin), rel_diff(native, vulkan)};
+}
+
+// Least-squares slope of log t over log N.
+double fit_exponent(const std::vector<std::pair<double, double>>& nt) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0, k = double(nt.size());
+  for (auto [n, t] : nt) {
+    double x = std::log(n), y = std::log(t);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+  }
+  return (k * sxy - sx * sy) / (k * sxx - sx * sx);
+}
+
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      auto c = line.find(':');
+      return c == std::string::npos ? line : line.substr(c + 2);
+    }
+  return "unknown CPU";
+}
+
+// Other processes share the cores: the load average says how much (/proc/loadavg).
+std::string load_average() {
+  std::ifstream in("/proc/loadavg");
+  double a = 0, b = 0, c = 0;
+  if (!(in >> a >> b >> c)) return "unknown";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f %.2f %.2f", a, b, c);
+  return buf;
+}
+
+std::string fmt(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string gpairs(uint32_t n, double ms) { return fmt("%.3g", double(n) * n / (ms * 1e-3) / 1e9); }
+
+int speed(int argc, char** argv) {
+  std::set<std::string> options = {"sizes", "curve", "reps", "target-ms", "retries", "out"};
+  std::set<std::string> flags = {"help", "native-variants", "verbose"};
+  add_device_options(options, flags);
+  Args args(argc, argv, options, flags);
+  if (args.has("help")) {
+    std::printf("%s%s", kHelp, kDeviceHelp);
+    return 0;
+  }
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  if (args.has("list-devices")) {
+    Instance instance(false);
+    std::printf("%s", describe_devices(instance).c_str());
+    return 0;
+  }
+  std::vector<uint32_t> sizes = parse_sizes(args.get("sizes", "1024,4096,16384"), "sizes");
+  std::vector<uint32_t> curve = parse_sizes(args.get("curve", "256,512,1024,2048,4096,8192,16384"), "curve");
+  int reps = int(args.integer("reps", 5, 1, 1000));
+  double target_s = args.number("target-ms", 200, 1, 1e6) * 1e-3;
+  bool variants = args.has("native-variants");
+  g_max_retries = int(args.integer("retries", 4, 0, 1000));
+  g_verbose = args.has("verbose");
+  std::string out = args.get("out", "");
+
+  DeviceSession session = open_device(args);
+  const Device& device = *session.device;
+
+  std::string command = "sbn-speed";
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  char date[64];
+  std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  const char* lp_threads = std::getenv("LP_NUM_THREADS");
+  const char* lp_width = std::getenv("LP_NATIVE_VECTOR_WIDTH");
+  const char* vname = device.is_lavapipe() ? "lavapipe" : "Vulkan";
+
+  std::string md;
+  auto emit = [&](const std::string& s) {
+    std::fputs(s.c_str(), stdout);
+    std::fflush(stdout);
+    md += s;
+  };
+  emit("# sbn-speed\n\n");
+  emit("- command: `" + command + "`\n");
+  emit(std::string("- date: ") + date + "\n");
+  emit("- Vulkan device: " + device.name() + (lp_threads ? std::string(", LP_NUM_THREADS=") + lp_threads : "") +
+       (lp_width ? std::string(", LP_NATIVE_VECTOR_WIDTH=") + lp_width : "") + "\n");
+  emit("- CPU: " + cpu_model() + ", " + std::to_string(omp_get_num_procs()) + " logical cores; native: " +
+       std::to_string(omp_get_max_threads()) + " OpenMP threads, " + kNativeMarchNative.flags + "\n");
+  {
+    GpuSimulation probe(device, params_for(Law::InverseSquare), random_points(4096, 1));
+    emit("- all-pairs shader: " + std::to_string(probe.targets_per_invocation()) + " targets per invocation, " +
+         std::to_string(probe.accel_local_size()) + " invocations per workgroup at N = 4096\n");
+  }
+  emit("- load average at the start (1/5/15 min): " + load_average() + "\n");
+  emit("- one iteration = move + all-pairs acceleration + velocity update; " + std::string(vname) +
+       " time from timestamp queries, native from the wall clock; median of " + std::to_string(reps) +
+       " repetitions, the two sides alternating, each repetition repeated (up to " + std::to_string(g_max_retries) +
+       " times) while another process used the CPU; pairs/s counts N^2 pair evaluations\n\n");
+
+  // Same arithmetic? The native loop against the twin, at N = 1024.
+  emit("## Same arithmetic (N = 1024, initial accelerations, max |a - a_ref| / max |a_ref|)\n\n");
+  emit(std::string("| law | native vs twin | ") + vname + " vs twin | native vs " + vname + " |\n|---|---|---|---|\n");
+  bool agree = true;
+  for (Law law : {Law::InverseSquare, Law::Cosine}) {
+    TwinCheck c = twin_check(device, 1024, law);
+    agree = agree && c.native_vs_twin < 1e-5;
+    emit("| " + std::string(law_name(law)) + " | " + fmt("%.2g", c.native_vs_twin) + " | " +
+         fmt("%.2g", c.vulkan_vs_twin) + " | " + fmt("%.2g", c.native_vs_vulkan) + " |\n");
+  }
+  emit(agree ? "\nnative agrees with the twin to < 1e-5 (the same arithmetic).\n\n"
+             : "\nMISMATCH: native differs from the twin by >= 1e-5.\n\n");
+
+  // Main table.
+  std::vector<Row> rows;
+  emit("## Time per iteration\n\n");
+  std::string head = std::string("| N | law | ") + vname + " ms | native ms | " + vname +
+                     " G pairs/s | native G pairs/s | " + vname + "/native | same, fastest reps | " + vname + " wall ms |";
+  std::string rule = "|---|---|---|---|---|---|---|---|---|";
+  if (variants) {
+    head += " native 512-bit ms | native AVX2 ms | " + std::string(vname) + "/AVX2 |";
+    rule += "---|---|---|";
+  }
+  emit(head + "\n" + rule + "\n");
+  for (uint32_t n : sizes)
+    for (Law law : {Law::InverseSquare, Law::Cosine}) {
+      Row r = measure(device, n, law, reps, target_s, variants, true);
+      double g = r.gpu.median(), c = r.native.median();
+      std::string line = "| " + std::to_string(n) + " | " + std::string(law_name(law)) + " | " + fmt("%.3f", g) +
+                         " | " + fmt("%.3f", c) + " | " + gpairs(n, g) + " | " + gpairs(n, c) + " | " +
+                         fmt("%.2f", g / c) + " | " + fmt("%.2f", r.gpu.min() / r.native.min()) + " | " +
+                         fmt("%.3f", r.gpu_wall.median()) + " |";
+      if (variants)
+        line += std::string(" ") + fmt("%.3f", r.variants[0].median()) + " | " +
+                fmt("%.3f", r.variants[1].median()) + " | " + fmt("%.2f", g / r.variants[1].median()) + " |";
+      emit(line + "\n");
+      rows.push_back(std::move(r));
+    }
+  emit("\n(" + std::string(vname) + " iterations per repetition: ");
+  for (size_t i = 0; i < rows.size(); ++i)
+    emit((i ? ", " : "") + std::to_string(rows[i].n) + "/" + std::string(law_name(rows[i].law)) + " " +
+         std::to_string(rows[i].gpu_iters));
+  emit("; native: ");
+  for (size_t i = 0; i < rows.size(); ++i) emit((i ? ", " : "") + std::to_string(rows[i].native_iters));
+  emit(")\n\n");
+
+  // Cost curve, default law; rows measured above are reused.
+  if (!curve.empty()) {
+    emit("## Cost curve (inverse-square)\n\n| N | " + std::string(vname) + " ms | native ms | " + vname +
+         "/native |\n|---|---|---|---|\n");
+    std::vector<std::pair<double, double>> g, c;
+    for (uint32_t n : curve) {
+      const Row* found = nullptr;
+      for (const Row& r : rows)
+        if (r.n == n && r.law == Law::InverseSquare) found = &r;
+      Row fresh;
+      if (!found) {
+        fresh = measure(device, n, Law::InverseSquare, reps, target_s, false, true);
+        found = &fresh;
+      }
+      double gm = found->gpu.median(), cm = found->native.median();
+      g.push_back({double(n), gm});
+      c.push_back({double(n), cm});
+      emit("| " + std::to_string(n) + " | " + fmt("%.3f", gm) + " | " + fmt("%.3f", cm) + " | " +
+           fmt("%.2f", gm / cm) + " |\n");
+    }
+    if (g.size() >= 2) {
+      emit("\nfitted exponent of N (least squares on log t = a + b log N), all sizes: " + std::string(vname) + " " +
+           fmt("%.2f", fit_exponent(g)) + ", native " + fmt("%.2f", fit_exponent(c)));
+      std::vector<std::pair<double, double>> g2, c2;
+      for (size_t i = 0; i < g.size(); ++i)
+        if (g[i].first >= 2048) {
+          g2.push_back(g[i]);
+          c2.push_back(c[i]);
+        }
+      if (g2.size() >= 2 && g2.size() < g.size())
+        emit("; N >= 2048: " + std::string(vname) + " " + fmt("%.2f", fit_exponent(g2)) + ", native " +
+             fmt("%.2f", fit_exponent(c2)));
+      emit("\n");
+    }
+  }
+  emit("\nload average at the end (1/5/15 min): " + load_average() + "; repetitions kept " +
+       std::to_string(g_quiet.measured) + ", repeated because another process used the CPU " +
+       std::to_string(g_quiet.retried) + ", kept although disturbed " + std::to_string(g_quiet.noisy) + "\n");
+  if (!out.empty()) write_file_atomically(out, md);
+  return agree ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return sbn::run_tool("sbn-speed", speed, argc, argv); }
