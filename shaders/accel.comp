@@ -12,7 +12,7 @@ layout(constant_id = 3) const uint SUMMATION = 0u;
 // 1: round off the kink of the inverse-square potential at the antipode over pc.antipode
 // (set only for N < 16, where the optima hold antipodal pairs; docs/numerics.md).
 layout(constant_id = 4) const uint ROUND_ANTIPODE = 0u;
-const uint MAX_TARGETS = 8u;
+const uint MAX_TARGETS = 16u;
 const uint BLOCK = 32u;  // j terms summed per partial sum, before the compensated outer sum
 // Pairs with |c|^2 <= this (closer than 1e-12 rad to each other or to the antipode) have no
 // usable axis and contribute nothing, like c = 0 (kMinSin2 in params.h). Above it every

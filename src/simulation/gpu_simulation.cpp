@@ -37,15 +37,16 @@ GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, cons
       batch_(std::max(1u, iterations_per_submit)),
       qs_(params.qs > 0 ? params.qs : default_qs(n_, params.law)),
       antipode_(antipode_radius(params, n_, qs_)),
+      targets_(targets_for(device)),
       move_local_(local_size_for(n_)),
-      accel_local_(local_size_for((n_ + kTargets - 1) / kTargets)),
+      accel_local_(local_size_for((n_ + targets_ - 1) / targets_)),
       pos_(device, sizeof(float) * 4 * std::max(n_, 1u)),
       vel_(device, sizeof(float) * 4 * std::max(n_, 1u)),
       acc_(device, sizeof(float) * 4 * std::max(n_, 1u)),
       steps_(device, sizeof(uint32_t) * (batch_ + 1)),
       move_(device, sbn_move_spv, sizeof(sbn_move_spv), 4, sizeof(Push), {move_local_}),
       accel_(device, sbn_accel_spv, sizeof(sbn_accel_spv), 4, sizeof(Push),
-             {accel_local_, uint32_t(params.law), kTargets, uint32_t(summation),
+             {accel_local_, uint32_t(params.law), targets_, uint32_t(summation),
               uint32_t(antipode_ > 0.0 && params.law == Law::InverseSquare)}),
       cmd_(device),
       timestamps_(device, 2),
@@ -79,7 +80,7 @@ GpuSimulation::Push GpuSimulation::push(uint32_t slot, uint32_t mode) const {
 
 uint32_t GpuSimulation::move_groups() const { return (n_ + move_local_ - 1) / move_local_; }
 uint32_t GpuSimulation::accel_groups() const {
-  uint32_t invocations = (n_ + kTargets - 1) / kTargets;
+  uint32_t invocations = (n_ + targets_ - 1) / targets_;
   return (invocations + accel_local_ - 1) / accel_local_;
 }
 

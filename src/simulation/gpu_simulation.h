@@ -39,14 +39,18 @@ class GpuSimulation {
   double antipode() const { return antipode_; }
   // Dispatch shape of the all-pairs kernel (for reports).
   uint32_t accel_local_size() const { return accel_local_; }
-  uint32_t targets_per_invocation() const { return kTargets; }
+  uint32_t targets_per_invocation() const { return targets_; }
 
  private:
   struct Push {
     uint32_t n, slot, mode;
     float dt, max_step, damping, qs2, tolerance, accel_cap, antipode;
   };
-  static constexpr uint32_t kTargets = 8;
+  // Particles per invocation of the all-pairs shader (they share each x_j load): 16 on
+  // lavapipe, where it measured 10-20% faster than 8 (docs/speed.md); 8 elsewhere, to keep
+  // register pressure GPU-sized. The result is bit-identical either way: each particle's
+  // sum runs over j in the same order.
+  static uint32_t targets_for(const Device& device) { return device.is_lavapipe() ? 16 : 8; }
   void record_initial();
   Push push(uint32_t slot, uint32_t mode) const;
   uint32_t move_groups() const;
@@ -56,7 +60,7 @@ class GpuSimulation {
   SimParams p_;
   uint32_t n_, batch_;
   double qs_, antipode_;
-  uint32_t move_local_, accel_local_;
+  uint32_t targets_, move_local_, accel_local_;
   Buffer pos_, vel_, acc_, steps_;
   ComputePipeline move_, accel_;
   Commands cmd_;
