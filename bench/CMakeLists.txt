@@ -74,3 +74,10 @@ add_test(NAME sbn_speed_smoke COMMAND sbn-speed --sizes 64,128 --curve 64,128 --
          --native-variants)
 add_test(NAME sbn_speed_proto_smoke COMMAND sbn-speed-proto --sizes 96 --reps 1 --target-ms 1 --retries 0)
 set_tests_properties(sbn_speed_smoke sbn_speed_proto_smoke PROPERTIES ENVIRONMENT "${SBN_BENCH_TEST_ENV}")
+
+# sbn-accuracy-cost: energy against iterations and seconds, device float32 vs CPU double
+# (docs/accuracy-cost.md, made by bench/accuracy_cost_report.sh).
+add_executable(sbn-accuracy-cost accuracy_cost.cpp)
+target_link_libraries(sbn-accuracy-cost PRIVATE sbn_cli sbn_simulation sbn_metrics sbn_util)
+add_test(NAME sbn_accuracy_cost_smoke COMMAND sbn-accuracy-cost --sizes 48 --max-iterations 50)
+set_tests_properties(sbn_accuracy_cost_smoke PROPERTIES ENVIRONMENT "${SBN_BENCH_TEST_ENV}")
