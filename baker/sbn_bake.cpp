@@ -44,16 +44,7 @@ int bake(int argc, char** argv) {
   std::set<std::string> flags = {"help", "force"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
-  if (args.has("help")) {
-    std::printf("%s%s", kHelp, kDeviceHelp);
-    return 0;
-  }
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  if (args.has("list-devices")) {
-    Instance instance(false);
-    std::printf("%s", describe_devices(instance).c_str());
-    return 0;
-  }
+  if (answered_help_or_devices(args, kHelp)) return 0;
   if (!args.has("sizes")) throw UsageError("--sizes is required (e.g. --sizes 32..4096)");
   std::vector<uint32_t> sizes;
   try {

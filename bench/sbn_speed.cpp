@@ -264,16 +264,7 @@ int speed(int argc, char** argv) {
   std::set<std::string> flags = {"help", "native-variants", "verbose"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
-  if (args.has("help")) {
-    std::printf("%s%s", kHelp, kDeviceHelp);
-    return 0;
-  }
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  if (args.has("list-devices")) {
-    Instance instance(false);
-    std::printf("%s", describe_devices(instance).c_str());
-    return 0;
-  }
+  if (answered_help_or_devices(args, kHelp)) return 0;
   std::vector<uint32_t> sizes = parse_sizes(args.get("sizes", "1024,4096,16384"), "sizes");
   std::vector<uint32_t> curve = parse_sizes(args.get("curve", "256,512,1024,2048,4096,8192,16384"), "curve");
   int reps = int(args.integer("reps", 5, 1, 1000));

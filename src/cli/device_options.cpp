@@ -19,6 +19,20 @@ void add_device_options(std::set<std::string>& options, std::set<std::string>& f
   flags.insert("validation");
 }
 
+bool answered_help_or_devices(const Args& args, const char* help) {
+  if (args.has("help")) {
+    std::printf("%s%s", help, kDeviceHelp);
+    return true;
+  }
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  if (args.has("list-devices")) {
+    Instance instance(false);
+    std::printf("%s", describe_devices(instance).c_str());
+    return true;
+  }
+  return false;
+}
+
 DeviceSession open_device(const Args& args) {
   const char* env = std::getenv("SBN_VALIDATION");
   bool validation = args.has("validation") || (env && std::strcmp(env, "1") == 0);

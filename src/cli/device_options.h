@@ -13,6 +13,11 @@ namespace sbn {
 extern const char* const kDeviceHelp;
 void add_device_options(std::set<std::string>& options, std::set<std::string>& flags);
 
+// The start every Vulkan tool shares: --help prints `help` and the device options,
+// --list-devices prints the devices; either returns true (the tool exits 0). A positional
+// argument is a UsageError.
+bool answered_help_or_devices(const Args& args, const char* help);
+
 struct DeviceSession {
   std::unique_ptr<Instance> instance;
   std::unique_ptr<Device> device;

@@ -43,16 +43,7 @@ int gen(int argc, char** argv) {
   std::set<std::string> flags = {"help"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
-  if (args.has("help")) {
-    std::printf("%s%s", kHelp, kDeviceHelp);
-    return 0;
-  }
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  if (args.has("list-devices")) {
-    Instance instance(false);
-    std::printf("%s", describe_devices(instance).c_str());
-    return 0;
-  }
+  if (answered_help_or_devices(args, kHelp)) return 0;
 
   std::string method = args.get("method", "sbn");
   auto peers = named_set_methods();

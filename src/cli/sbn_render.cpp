@@ -42,20 +42,11 @@ int render_main(int argc, char** argv) {
   std::set<std::string> flags = {"help", "reference", "rotate", "global-rotation", "full-pipeline", "list-tables"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
-  if (args.has("help")) {
-    std::printf("%s%s", kHelp, kDeviceHelp);
-    return 0;
-  }
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  if (answered_help_or_devices(args, kHelp)) return 0;
   if (args.has("list-tables")) {
     for (const TableVariant& v : table_variants())
       std::printf("%-24s %-10s N=%-5u %s  %s\n", v.name, v.set, v.n, v.in_buffer ? "storage buffer" : "const array",
                   v.header);
-    return 0;
-  }
-  if (args.has("list-devices")) {
-    Instance instance(false);
-    std::printf("%s", describe_devices(instance).c_str());
     return 0;
   }
   for (const char* required : {"scene", "env", "out"})
