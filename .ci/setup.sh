@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # One-command set-up on Debian 12: installs missing packages, builds, then either bakes
-# the tables (`bake`) or runs the test suite (`test`). See README.md.
+# the tables (`bake`, extra arguments go to sbn-bake, e.g. --force) or runs the test suite
+# (`test`). See README.md.
 set -euo pipefail
 mode=${1:-test}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,7 +28,7 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build
 
 case "$mode" in
-  bake) ./build/baker/sbn-bake --sizes 32..4096 --out tables ;;
+  bake) ./build/baker/sbn-bake --sizes 32..4096 --out tables "${@:2}" ;;
   test) cd build && ctest --output-on-failure ;;
   *) echo "usage: $0 bake|test" >&2; exit 2 ;;
 esac
