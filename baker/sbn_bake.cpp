@@ -34,13 +34,16 @@ const char* kHelp =
     "  --iterations K       iteration limit per candidate (default 2000)\n"
     "  --candidates C       qs candidates per start (default 4)\n"
     "  --seed S             seed of the random start (default 1)\n"
+    "  --random-start-max-n M  try seeded random starts only up to N = M (default 1024);\n"
+    "                       above, only the spherical Fibonacci warm start, which keeps\n"
+    "                       some of its spiral order\n"
     "  --force              re-bake sizes that are already current\n";
 
 using Clock = std::chrono::steady_clock;
 
 int bake(int argc, char** argv) {
   using namespace sbn;
-  std::set<std::string> options = {"sizes", "out", "law", "iterations", "candidates", "seed"};
+  std::set<std::string> options = {"sizes", "out", "law", "iterations", "candidates", "seed", "random-start-max-n"};
   std::set<std::string> flags = {"help", "force"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
@@ -58,6 +61,8 @@ int bake(int argc, char** argv) {
   settings.max_iterations = uint32_t(args.integer("iterations", settings.max_iterations, 1, 1000000));
   settings.steps_per_start = uint32_t(args.integer("candidates", settings.steps_per_start, 1, 64));
   settings.seed = args.integer("seed", settings.seed, 0, UINT64_MAX);
+  settings.random_start_max_n =
+      uint32_t(args.integer("random-start-max-n", settings.random_start_max_n, 0, kMaxBakeSize));
   bool force = args.has("force");
 
   // The flags that change the result; they go into every regenerating command.
@@ -66,6 +71,8 @@ int bake(int argc, char** argv) {
   if (args.has("iterations")) setting_flags += " --iterations " + std::to_string(settings.max_iterations);
   if (args.has("candidates")) setting_flags += " --candidates " + std::to_string(settings.steps_per_start);
   if (args.has("seed")) setting_flags += " --seed " + std::to_string(settings.seed);
+  if (args.has("random-start-max-n"))
+    setting_flags += " --random-start-max-n " + std::to_string(settings.random_start_max_n);
 
   std::string list;
   for (uint32_t n : sizes) list += (list.empty() ? "" : " ") + std::to_string(n);

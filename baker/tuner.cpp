@@ -86,7 +86,7 @@ TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
 
   // Small sets have many local minima and cost little: more seeded random starts, each at
   // the best qs found so far.
-  if (n <= s.extra_seeds_max_n)
+  if (n <= s.extra_seeds_max_n && n <= s.random_start_max_n)
     for (uint32_t i = 1; i <= s.extra_seeds; ++i)
       evaluate("random:" + std::to_string(s.seed + i), random_points(n, s.seed + i), result.best.qs);
 

@@ -20,7 +20,9 @@ struct TuneSettings {
   uint32_t check_every = 200;
   double plateau = 1e-5;
   uint32_t steps_per_start = 4;      // qs candidates per start
-  uint32_t random_start_max_n = 1024;  // random starts (seeded) only up to this N: they cost more iterations
+  // Seeded random starts only up to this N: above it they cost more iterations than they
+  // win. Raise it (--random-start-max-n) for large tables free of Fibonacci's spiral order.
+  uint32_t random_start_max_n = 1024;
   uint64_t seed = 1;
   uint32_t extra_seeds = 8;          // further random starts (seeds seed+1..), at the best qs so far
   uint32_t extra_seeds_max_n = 512;  // ... only up to this N

@@ -36,6 +36,11 @@ printf 'x' | dd of="$dir/a/sbn_0024.bin" bs=1 seek=100 conv=notrunc 2>/dev/null
 grep -q "current, kept" "$dir/log4" && say "a damaged size was kept"
 "$table" verify "$dir/a/manifest.json" || say "verify after repair failed"
 
+# --random-start-max-n 0: only the Fibonacci start is tried, and the flag is in the command.
+"$bake" --sizes 24 --out "$dir/fib" --random-start-max-n 0 2>"$dir/logf" || say "--random-start-max-n 0 failed"
+grep -q "start=random" "$dir/logf" && say "--random-start-max-n 0 still tried a random start"
+grep -q -- "--random-start-max-n 0" "$dir/fib/sbn_0024.h" || say "regenerating command lacks --random-start-max-n"
+
 # Bad input: one line, exit 2, nothing written.
 for spec in abc 0 4096..32 70000 32..64:0; do
   "$bake" --sizes "$spec" --out "$dir/bad" >"$dir/out" 2>"$dir/err"; rc=$?
