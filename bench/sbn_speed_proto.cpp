@@ -63,7 +63,7 @@ struct Variant {
 std::vector<Variant> all_variants() {
 #define SPV(x) Spv{x, sizeof(x)}
   return {
-      {"base-t8", SPV(proto_base_spv), 8, "verbatim copy of shaders/accel.comp (check of this runner)"},
+      {"base-t8", SPV(proto_base_spv), 8, "snapshot of shaders/accel.comp at 8 targets, with the push layout of bench/proto (check of this runner)"},
       {"loop-t4", SPV(proto_v0_spv), 4, "accel.comp's loop, 4 targets per invocation"},
       {"loop-t8", SPV(proto_v0_spv), 8, "accel.comp's loop, 8 targets"},
       {"loop-t16", SPV(proto_v0_spv), 16, "accel.comp's loop, 16 targets"},

@@ -2,9 +2,19 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace sbn {
+
+int run_cli(const char* tool, int (*body)(int, char**), int argc, char** argv) {
+  try {
+    return body(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", tool, e.what());
+    return 2;
+  }
+}
 
 Args::Args(int argc, char** argv, const std::set<std::string>& options, const std::set<std::string>& flags) {
   for (int i = 1; i < argc; ++i) {

@@ -15,6 +15,10 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// main() of a tool without Vulkan: runs body; any exception prints "tool: message" as one
+// line on stderr and gives exit code 2 (bad usage and bad input alike).
+int run_cli(const char* tool, int (*body)(int, char**), int argc, char** argv);
+
 class Args {
  public:
   // options: names that take a value; flags: names that don't (both without "--").

@@ -67,11 +67,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "sbn-compare: %s\n", e.what());
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return sbn::run_cli("sbn-compare", run, argc, argv); }

@@ -136,11 +136,4 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {  // usage errors and unreadable or malformed files alike
-    std::fprintf(stderr, "sbn-eval: %s\n", e.what());
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return sbn::run_cli("sbn-eval", run, argc, argv); }
