@@ -1,6 +1,7 @@
 #pragma once
 // Minimal command-line parsing shared by the tools: "--name value" options and "--flag"
 // switches, declared up front so unknown flags and missing values are errors.
+#include <cstdint>
 #include <map>
 #include <set>
 #include <stdexcept>
