@@ -3,4 +3,4 @@ target_include_directories(sbn_baker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sbn_baker PUBLIC sbn_simulation sbn_metrics)
 
 add_executable(sbn-bake sbn_bake.cpp)
-target_link_libraries(sbn-bake PRIVATE sbn_baker sbn_tables sbn_cli)
+target_link_libraries(sbn-bake PRIVATE sbn_baker sbn_table_manifest sbn_cli)

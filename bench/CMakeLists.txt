@@ -3,7 +3,13 @@
 # -ffp-contract=off stays, so neither side fuses multiply-adds (lavapipe does not either).
 # -fno-trapping-math changes no result (default FP environment); without it GCC does not
 # if-convert the AVX2 variant's loop (no mask registers) and leaves it scalar.
-set(SBN_NATIVE_FLAGS -O3 -march=native -fno-math-errno -fno-trapping-math)
+# SBN_BENCH_MARCH_NATIVE=OFF drops -march=native (portable binaries; other numbers).
+if(SBN_BENCH_MARCH_NATIVE)
+  set(SBN_NATIVE_FLAGS -O3 -march=native -fno-math-errno -fno-trapping-math)
+else()
+  set(SBN_NATIVE_FLAGS -O3 -fno-math-errno -fno-trapping-math)
+endif()
+list(JOIN SBN_NATIVE_FLAGS " " _flags)
 
 # The native kernel, compiled once per instruction-set variant (each its own symbol).
 add_library(sbn_bench_native OBJECT native_kernel.cpp native_kernel_512.cpp native_kernel_avx2.cpp
@@ -11,13 +17,13 @@ add_library(sbn_bench_native OBJECT native_kernel.cpp native_kernel_512.cpp nati
 target_compile_options(sbn_bench_native PRIVATE ${SBN_NATIVE_FLAGS} ${OpenMP_CXX_FLAGS})
 target_link_libraries(sbn_bench_native PRIVATE sbn_simulation OpenMP::OpenMP_CXX)
 set_source_files_properties(native_kernel.cpp PROPERTIES COMPILE_DEFINITIONS
-  "SBN_VARIANT=kNativeMarchNative;SBN_VARIANT_NAME=\"native\";SBN_VARIANT_FLAGS=\"-O3 -march=native -fno-math-errno -fno-trapping-math\"")
+  "SBN_VARIANT=kNativeMarchNative;SBN_VARIANT_NAME=\"native\";SBN_VARIANT_FLAGS=\"${_flags}\"")
 set_source_files_properties(native_kernel_512.cpp PROPERTIES
   COMPILE_OPTIONS "-mprefer-vector-width=512"
-  COMPILE_DEFINITIONS "SBN_VARIANT=kNativeWidth512;SBN_VARIANT_NAME=\"native 512-bit\";SBN_VARIANT_FLAGS=\"-O3 -march=native -fno-math-errno -fno-trapping-math -mprefer-vector-width=512\"")
+  COMPILE_DEFINITIONS "SBN_VARIANT=kNativeWidth512;SBN_VARIANT_NAME=\"native 512-bit\";SBN_VARIANT_FLAGS=\"${_flags} -mprefer-vector-width=512\"")
 set_source_files_properties(native_kernel_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "-mno-avx512f"
-  COMPILE_DEFINITIONS "SBN_VARIANT=kNativeAvx2;SBN_VARIANT_NAME=\"native AVX2\";SBN_VARIANT_FLAGS=\"-O3 -march=native -fno-math-errno -fno-trapping-math -mno-avx512f\"")
+  COMPILE_DEFINITIONS "SBN_VARIANT=kNativeAvx2;SBN_VARIANT_NAME=\"native AVX2\";SBN_VARIANT_FLAGS=\"${_flags} -mno-avx512f\"")
 
 add_executable(sbn-speed sbn_speed.cpp)
 target_compile_options(sbn-speed PRIVATE ${SBN_NATIVE_FLAGS})
@@ -69,15 +75,14 @@ target_link_libraries(sbn-speed-proto PRIVATE sbn_bench_native sbn_cli sbn_simul
 
 # Smoke tests (lavapipe, validation on): both tools run end to end at a tiny N, the native
 # loop agrees with the twin (exit code 1 otherwise) and every shader variant validates.
-set(SBN_BENCH_TEST_ENV "SBN_VALIDATION=1;VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json;XDG_RUNTIME_DIR=/tmp")
 add_test(NAME sbn_speed_smoke COMMAND sbn-speed --sizes 64,128 --curve 64,128 --reps 1 --target-ms 1 --retries 0
          --native-variants)
 add_test(NAME sbn_speed_proto_smoke COMMAND sbn-speed-proto --sizes 96 --reps 1 --target-ms 1 --retries 0)
-set_tests_properties(sbn_speed_smoke sbn_speed_proto_smoke PROPERTIES ENVIRONMENT "${SBN_BENCH_TEST_ENV}")
+set_tests_properties(sbn_speed_smoke sbn_speed_proto_smoke PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
 
 # sbn-accuracy-cost: energy against iterations and seconds, device float32 vs CPU double
 # (docs/accuracy-cost.md, made by bench/accuracy_cost_report.sh).
 add_executable(sbn-accuracy-cost accuracy_cost.cpp)
 target_link_libraries(sbn-accuracy-cost PRIVATE sbn_cli sbn_simulation sbn_metrics sbn_util)
 add_test(NAME sbn_accuracy_cost_smoke COMMAND sbn-accuracy-cost --sizes 48 --max-iterations 50)
-set_tests_properties(sbn_accuracy_cost_smoke PROPERTIES ENVIRONMENT "${SBN_BENCH_TEST_ENV}")
+set_tests_properties(sbn_accuracy_cost_smoke PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")

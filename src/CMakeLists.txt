@@ -22,12 +22,16 @@ target_include_directories(sbn_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(sbn_cli STATIC cli/device_options.cpp)
 target_link_libraries(sbn_cli PUBLIC sbn_args sbn_device)
 
-# Parts with their own build files (each a library, its tools, nothing Vulkan unless stated).
-include(${CMAKE_CURRENT_SOURCE_DIR}/sets/peers.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/metrics/quality.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/tables/tables.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake OPTIONAL)
+# Parts with their own build files (each a library, its tools, nothing Vulkan unless stated);
+# render/ only with SBN_BUILD_RENDER.
+include(${CMAKE_CURRENT_SOURCE_DIR}/sets/peers.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/metrics/quality.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/tables/tables.cmake)
 
 add_executable(sbn-gen cli/sbn_gen.cpp)
 target_link_libraries(sbn-gen PRIVATE sbn_cli sbn_simulation sbn_metrics sbn_peers)
+
+if(SBN_BUILD_RENDER)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake)
+endif()
 

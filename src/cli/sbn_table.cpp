@@ -4,13 +4,16 @@
 
 #include "cli/args.h"
 #include "tables/manifest.h"
+#include "tables/table_export.h"
 #include "tables/table_loader.h"
+#include "util/atomic_file.h"
 
 namespace {
 
 const char* kHelp =
     "usage: sbn-table verify FILE...\n"
     "       sbn-table dump FILE\n"
+    "       sbn-table export --format csv|json|npy FILE --out OUT\n"
     "\n"
     "verify  checks each FILE: a .bin table (magic, version, endianness, sizes, checksums,\n"
     "        unit vectors) or a manifest.json (every listed .bin and .h exists, has the\n"
@@ -18,6 +21,10 @@ const char* kHelp =
     "        it). Prints 'FILE: ok ...' per good file and 'sbn-table: FILE: problem' per\n"
     "        problem; exit code 0 if all are good, 2 otherwise.\n"
     "dump    prints one 'x y z' line per point of a .bin (9 significant digits).\n"
+    "export  writes the points of a .bin to OUT (temporary file, then rename):\n"
+    "        csv   'x,y,z' header line, one point per line (9 significant digits)\n"
+    "        json  {\"n\", \"qs\", \"encoding\", \"checksum\", \"points\": [[x, y, z], ...]}\n"
+    "        npy   NumPy .npy, float32, shape (N, 3): numpy.load(OUT)\n"
     "\n"
     "Exit codes: 0 ok, 2 bad usage or bad input.\n";
 
@@ -55,15 +62,32 @@ int dump(const std::string& path) {
   return 0;
 }
 
+int export_file(const sbn::Args& args, const std::string& path) {
+  if (!args.has("format")) throw sbn::UsageError("export needs --format csv, json or npy");
+  if (!args.has("out")) throw sbn::UsageError("export needs --out OUT");
+  sbn::ExportFormat format;
+  try {
+    format = sbn::parse_export_format(args.get("format", ""));
+  } catch (const std::invalid_argument& e) {
+    throw sbn::UsageError(std::string("--format: ") + e.what());
+  }
+  sbn::TableLoad load = sbn::load_table(path);
+  if (!load.ok()) throw sbn::UsageError(path + ": " + load.message);
+  sbn::write_file_atomically(args.get("out", ""), sbn::export_table(load.table, format));
+  return 0;
+}
+
 int run(int argc, char** argv) {
-  sbn::Args args(argc, argv, {}, {"help"});
+  sbn::Args args(argc, argv, {"format", "out"}, {"help"});
   if (args.has("help")) {
     std::printf("%s", kHelp);
     return 0;
   }
   const std::vector<std::string>& pos = args.positional();
-  if (pos.empty()) throw sbn::UsageError("missing command: verify or dump (see --help)");
+  if (pos.empty()) throw sbn::UsageError("missing command: verify, dump or export (see --help)");
   const std::string& command = pos[0];
+  if (command != "export" && (args.has("format") || args.has("out")))
+    throw sbn::UsageError("--format and --out belong to export");
   if (command == "verify") {
     if (pos.size() < 2) throw sbn::UsageError("verify needs at least one FILE");
     bool all_good = true;
@@ -74,7 +98,11 @@ int run(int argc, char** argv) {
     if (pos.size() != 2) throw sbn::UsageError("dump takes exactly one FILE");
     return dump(pos[1]);
   }
-  throw sbn::UsageError("unknown command '" + command + "' (expected verify or dump)");
+  if (command == "export") {
+    if (pos.size() != 2) throw sbn::UsageError("export takes exactly one FILE");
+    return export_file(args, pos[1]);
+  }
+  throw sbn::UsageError("unknown command '" + command + "' (expected verify, dump or export)");
 }
 
 }  // namespace

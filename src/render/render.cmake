@@ -44,7 +44,7 @@ function(sbn_render_name out set n)
 endfunction()
 
 add_executable(sbn-render-tables render/gen_tables.cpp)
-target_link_libraries(sbn-render-tables PRIVATE sbn_tables sbn_peers sbn_metrics sbn_args)
+target_link_libraries(sbn-render-tables PRIVATE sbn_table_manifest sbn_peers sbn_metrics sbn_args)
 
 set(_peer_headers)
 set(_variants)  # entries "name|set|n|include_dir|table|force_buffer"

@@ -38,6 +38,18 @@ std::string hex(uint64_t v, int digits) {
 // at least one (__VERSION__ is no use: gcc defines it too).
 const char* kIsC = "#if defined(__cplusplus) || defined(__STDC__) || defined(_MSC_VER)\n";
 
+// C++17 and later: an inline variable, so every translation unit shares one definition of
+// the data (no per-TU copy). C and older C++: a static array, one copy per translation unit
+// that keeps it. MSVC reports C++17 in _MSVC_LANG (its __cplusplus is 199711L by default).
+const char* kStorage =
+    "#if defined(__cplusplus) && (__cplusplus >= 201703L || (defined(_MSVC_LANG) && _MSVC_LANG >= 201703L))\n"
+    "#define SBN_TABLE_STORAGE inline constexpr\n"
+    "#define SBN_TABLE_UNUSED\n"
+    "#else\n"
+    "#define SBN_TABLE_STORAGE static const\n"
+    "#if defined(__GNUC__)\n#define SBN_TABLE_UNUSED __attribute__((unused))\n#else\n#define SBN_TABLE_UNUSED\n#endif\n"
+    "#endif\n";
+
 const char* kOct32Decode =
     "#ifndef SBN_OCT32_DECODE\n"
     "#define SBN_OCT32_DECODE 1\n"
@@ -83,10 +95,11 @@ std::string render_table_header(const Table& t, const std::string& command) {
   h += "#define " + M + "_CHECKSUM_HI " + hex(sum >> 32, 8) + "u\n";
   h += "#define " + M + "_CHECKSUM_LO " + hex(sum & 0xffffffffu, 8) + "u\n\n";
   h += kIsC;
-  h += "// C and C++: a numeric array (no string literal: MSVC rejects long ones).\n";
+  h += "// C and C++: a numeric array (no string literal: MSVC rejects long ones); in C++17 one\n"
+       "// definition per program (inline constexpr), in C one static copy per translation unit.\n";
   h += "#define " + M + "_CHECKSUM " + hex(sum, 16) + "ULL\n";
-  h += "#if defined(__GNUC__)\n#define SBN_TABLE_UNUSED __attribute__((unused))\n#else\n#define SBN_TABLE_UNUSED\n#endif\n";
-  h += "#define SBN_TABLE_BEGIN static const float " + name + "[" + M + "_N * 3] SBN_TABLE_UNUSED = {\n";
+  h += kStorage;
+  h += "#define SBN_TABLE_BEGIN SBN_TABLE_STORAGE float " + name + "[" + M + "_N * 3] SBN_TABLE_UNUSED = {\n";
   h += "#define SBN_TABLE_POINT(x, y, z) x, y, z\n#define SBN_TABLE_END };\n";
   h += "#else\n";
   h += "// GLSL: a const array up to SBN_CONST_ARRAY_MAX_N points, else a storage buffer\n";
@@ -118,7 +131,7 @@ std::string render_table_header(const Table& t, const std::string& command) {
          float_literal(xyz[3 * size_t(i) + 2]) + (i + 1 < t.n ? ")," : ")") + "\n";
   }
   h += "SBN_TABLE_END\n#undef SBN_TABLE_BEGIN\n#undef SBN_TABLE_POINT\n#undef SBN_TABLE_END\n#endif\n";
-  h += "#ifdef SBN_TABLE_UNUSED\n#undef SBN_TABLE_UNUSED\n#endif\n\n";
+  h += "#ifdef SBN_TABLE_UNUSED\n#undef SBN_TABLE_UNUSED\n#undef SBN_TABLE_STORAGE\n#endif\n\n";
   h += "#endif  // " + M + "_H\n";
   return h;
 }
@@ -136,13 +149,13 @@ std::string render_index_header(const std::vector<Table>& tables, const std::str
   h += kIsC;
   h += "// Lookup by N: xyz holds 3 * n floats.\n";
   h += "struct sbn_table_entry {\n  unsigned n;\n  double qs;\n  const float* xyz;\n};\n";
-  h += "#if defined(__GNUC__)\n__attribute__((unused))\n#endif\n";
-  h += "static const struct sbn_table_entry sbn_tables_list[SBN_TABLES_COUNT] = {\n";
+  h += kStorage;
+  h += "SBN_TABLE_STORAGE struct sbn_table_entry sbn_tables_list[SBN_TABLES_COUNT] SBN_TABLE_UNUSED = {\n";
   for (size_t i = 0; i < tables.size(); ++i) {
     const std::string name = table_name(tables[i]), M = upper(name);
     h += "  {" + M + "_N, " + M + "_QS, " + name + "}" + (i + 1 < tables.size() ? "," : "") + "\n";
   }
-  h += "};\n#endif\n\n#endif  // SBN_TABLES_H\n";
+  h += "};\n#undef SBN_TABLE_STORAGE\n#undef SBN_TABLE_UNUSED\n#endif\n\n#endif  // SBN_TABLES_H\n";
   return h;
 }
 

@@ -1,13 +1,20 @@
-# Baked tables: model, .bin writer and loader, C/C++/GLSL header generator, manifest.
-# No Vulkan here: renderers and the baker use this without a device.
+# Writing and checking baked tables (no Vulkan): the table model, the .bin and header
+# writers and the csv/json/npy export (sbn_table_writer), the manifest with its SHA-256 hashes (sbn_table_manifest),
+# and the sbn-table tool. The loader and the tables themselves are in tables/CMakeLists.txt.
 find_package(OpenSSL REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
-add_library(sbn_tables STATIC
-  tables/table_loader.cpp tables/oct32.cpp tables/table.cpp tables/table_bin.cpp
-  tables/table_header.cpp tables/sha256.cpp tables/manifest.cpp)
-target_include_directories(sbn_tables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sbn_tables PUBLIC sbn_util nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
+add_library(sbn_table_writer STATIC tables/oct32.cpp tables/table.cpp tables/table_bin.cpp tables/table_header.cpp
+            tables/table_export.cpp)
+add_library(sbn::table_writer ALIAS sbn_table_writer)
+target_include_directories(sbn_table_writer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sbn_table_writer PUBLIC sbn_table_loader PRIVATE sbn_util)
+
+# nlohmann-json is PUBLIC here only because manifest.h carries the free-form tuning
+# record as nlohmann::json; OpenSSL (SHA-256) stays private.
+add_library(sbn_table_manifest STATIC tables/sha256.cpp tables/manifest.cpp)
+target_link_libraries(sbn_table_manifest PUBLIC sbn_table_writer nlohmann_json::nlohmann_json
+                      PRIVATE sbn_util OpenSSL::Crypto)
 
 add_executable(sbn-table cli/sbn_table.cpp)
-target_link_libraries(sbn-table PRIVATE sbn_tables sbn_args)
+target_link_libraries(sbn-table PRIVATE sbn_table_manifest sbn_args sbn_util)

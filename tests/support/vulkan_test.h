@@ -14,6 +14,7 @@ class VulkanTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     if (!instance_) {
+      static_cast<void>(release_);  // a use, so the registration below is emitted
       instance_ = std::make_unique<Instance>(true);
       device_ = std::make_unique<Device>(*instance_);
     }
@@ -26,8 +27,20 @@ class VulkanTest : public ::testing::Test {
   static const Instance& instance() { return *instance_; }
 
  private:
+  // Destroys the device and instance when all tests are done, inside RUN_ALL_TESTS. Left to
+  // static destruction at exit() they would go after the validation layer's own statics
+  // (the loader loads the layer later than these were constructed, so its destructors run
+  // first), and vkDestroyDevice crashed inside the layer (SIGSEGV after PASSED, Vulkan
+  // layers 1.4.309 on Debian 13).
+  struct Release : ::testing::Environment {
+    void TearDown() override {
+      device_.reset();
+      instance_.reset();
+    }
+  };
   static inline std::unique_ptr<Instance> instance_;
   static inline std::unique_ptr<Device> device_;
+  static inline ::testing::Environment* const release_ = ::testing::AddGlobalTestEnvironment(new Release);
   int errors_before_ = 0;
 };
 

@@ -19,9 +19,9 @@ TEST(Cli, HelpExitsZero) {
 TEST(Cli, BadUsageIsOneLineAndExitTwo) {
   std::string out;
   EXPECT_EQ(run_command(tool(), &out), 2);
-  EXPECT_EQ(out, "sbn-table: missing command: verify or dump (see --help)\n");
+  EXPECT_EQ(out, "sbn-table: missing command: verify, dump or export (see --help)\n");
   EXPECT_EQ(run_command(tool() + " frobnicate", &out), 2);
-  EXPECT_EQ(out, "sbn-table: unknown command 'frobnicate' (expected verify or dump)\n");
+  EXPECT_EQ(out, "sbn-table: unknown command 'frobnicate' (expected verify, dump or export)\n");
   EXPECT_EQ(run_command(tool() + " verify --bogus x", &out), 2);
   EXPECT_EQ(out, "sbn-table: unknown option --bogus (see --help)\n");
 }

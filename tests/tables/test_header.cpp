@@ -105,6 +105,30 @@ void expect_compiled_dump_matches(const std::string& compiler, const std::string
 TEST(Header, CompilesAsC99AndHoldsTheBinFloats) { expect_compiled_dump_matches(SBN_CC, "-std=c99", "c"); }
 TEST(Header, CompilesAsCxx17AndHoldsTheBinFloats) { expect_compiled_dump_matches(SBN_CXX, "-std=c++17", "cpp"); }
 
+// Two translation units include sbn_tables.h: in C++17 they share one definition of each
+// array (same address), in C each has its own static copy and the program still links.
+void expect_two_units_link(const std::string& compiler, const std::string& flags, const std::string& ext,
+                           bool shared) {
+  auto dir = bake_small_set();
+  std::string decl = ext == "cpp" ? "extern \"C\" " : "";
+  std::string unit = "#include \"sbn_tables.h\"\n" + decl + "const float* UNIT(void) { return sbn_tables_list[0].xyz; }\n";
+  std::string a = std::regex_replace(unit, std::regex("UNIT"), "unit_a");
+  std::string b = std::regex_replace(unit, std::regex("UNIT"), "unit_b");
+  write_text(dir / ("a." + ext), a);
+  write_text(dir / ("b." + ext), b);
+  write_text(dir / ("main." + ext), "#include <stdio.h>\n" + decl + "const float* unit_a(void);\n" + decl +
+                                         "const float* unit_b(void);\n"
+                                         "int main(void) { printf(\"%d\\n\", unit_a() == unit_b()); return 0; }\n");
+  std::string out, cmd = compiler + " " + flags + " -O0 -Wall -Wextra -Wpedantic -Werror -o " + (dir / "two").string();
+  for (const char* f : {"a.", "b.", "main."}) cmd += " " + (dir / (f + ext)).string();
+  ASSERT_EQ(run_command(cmd, &out), 0) << cmd << "\n" << out;
+  ASSERT_EQ(run_command((dir / "two").string(), &out), 0) << out;
+  EXPECT_EQ(out, shared ? "1\n" : "0\n");
+}
+
+TEST(Header, CxxTranslationUnitsShareOneCopy) { expect_two_units_link(SBN_CXX, "-std=c++17", "cpp", true); }
+TEST(Header, CTranslationUnitsLinkWithOwnCopies) { expect_two_units_link(SBN_CC, "-std=c99", "c", false); }
+
 // Compiles a compute shader with glslangValidator; `prelude` goes before the #include.
 void expect_glsl_compiles(const ScratchDir& dir, const std::string& prelude, const std::string& body,
                           const std::string& target = "-V --target-env vulkan1.2") {
