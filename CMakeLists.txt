@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(sbn VERSION 0.1.0 LANGUAGES C CXX)
+project(sbn VERSION 0.1.0 LANGUAGES CXX)
 
 # What to build. A project that pulls sbn in (add_subdirectory, FetchContent) gets only
 # the tables (sbn::tables) and the loader (sbn::table_loader), which need nothing beyond
@@ -43,6 +43,7 @@ if(SBN_BUILD_TOOLS)
   find_package(glm REQUIRED)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
   if(SBN_BUILD_TESTS)
+    enable_language(C)  # the header tests compile C programs
     find_package(GTest REQUIRED)
     enable_testing()
     # Every test runs on lavapipe with validation on; a validation error fails the test.
