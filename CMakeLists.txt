@@ -4,23 +4,20 @@ project(sbn VERSION 0.1.0 LANGUAGES CXX)
 # What to build. A project that pulls sbn in (add_subdirectory, FetchContent) gets only
 # the tables (sbn::tables) and the loader (sbn::table_loader), which need nothing beyond
 # a C++17 compiler. Everything else is on when sbn is the top-level project.
+include(CMakeDependentOption)
 option(SBN_BUILD_TOOLS "sbn-gen, sbn-bake, sbn-table, sbn-eval (Vulkan, glslang, glm, OpenMP, OpenSSL, nlohmann-json)"
        ${PROJECT_IS_TOP_LEVEL})
-option(SBN_BUILD_RENDER "sbn-render and its tools (also tinygltf, OpenEXR, stb); needs SBN_BUILD_TOOLS"
-       ${PROJECT_IS_TOP_LEVEL})
-option(SBN_BUILD_BENCH "sbn-speed, sbn-accuracy-cost and their smoke tests; needs SBN_BUILD_TOOLS" ${PROJECT_IS_TOP_LEVEL})
-option(SBN_BUILD_TESTS "the ctest suites (GTest); needs SBN_BUILD_TOOLS" ${PROJECT_IS_TOP_LEVEL})
+# These build on the tools; with SBN_BUILD_TOOLS=OFF they are off too.
+cmake_dependent_option(SBN_BUILD_RENDER "sbn-render and its tools (also tinygltf, OpenEXR, stb)"
+                       ${PROJECT_IS_TOP_LEVEL} SBN_BUILD_TOOLS OFF)
+cmake_dependent_option(SBN_BUILD_BENCH "sbn-speed, sbn-accuracy-cost and their smoke tests"
+                       ${PROJECT_IS_TOP_LEVEL} SBN_BUILD_TOOLS OFF)
+cmake_dependent_option(SBN_BUILD_TESTS "the ctest suites (GTest)" ${PROJECT_IS_TOP_LEVEL} SBN_BUILD_TOOLS OFF)
 # The benchmarks compare lavapipe with the fastest native code this CPU runs, so their
 # native kernels use -march=native. Nothing else ever does; OFF builds them for the
 # compiler's default target (portable binaries, other numbers).
 option(SBN_BENCH_MARCH_NATIVE "compile the bench native kernels with -march=native" ON)
 option(SBN_INSTALL "install rules and the sbnConfig.cmake / sbn.pc package files" ON)
-
-foreach(part RENDER BENCH TESTS)
-  if(SBN_BUILD_${part} AND NOT SBN_BUILD_TOOLS)
-    message(FATAL_ERROR "SBN_BUILD_${part}=ON needs SBN_BUILD_TOOLS=ON")
-  endif()
-endforeach()
 
 if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release)

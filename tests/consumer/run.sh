@@ -12,10 +12,14 @@ rm -rf "$work" && mkdir -p "$work"
 cmake_quiet=(-G Ninja -DCMAKE_BUILD_TYPE=Release -Wno-dev)
 
 install_sbn() {
-  # A consumer-style sbn build: every SBN_BUILD_* is off when not top level, but here sbn
-  # is top level, so switch them off as a packager would.
-  cmake -S "$src" -B "$work/sbn-build" "${cmake_quiet[@]}" -DSBN_BUILD_TOOLS=OFF -DSBN_BUILD_RENDER=OFF \
-    -DSBN_BUILD_BENCH=OFF -DSBN_BUILD_TESTS=OFF -DCMAKE_INSTALL_PREFIX="$work/prefix" >"$work/sbn-configure.log"
+  # As a packager builds the library: sbn is top level here, so SBN_BUILD_TOOLS=OFF (which
+  # turns render, bench and tests off too) leaves only the tables and the loader.
+  cmake -S "$src" -B "$work/sbn-build" "${cmake_quiet[@]}" -DSBN_BUILD_TOOLS=OFF \
+    -DCMAKE_INSTALL_PREFIX="$work/prefix" >"$work/sbn-configure.log"
+  if grep -q "sbn-gen\|sbn_simulation" "$work/sbn-build/build.ninja"; then
+    echo "run.sh: SBN_BUILD_TOOLS=OFF still configured tools" >&2
+    exit 1
+  fi
   cmake --build "$work/sbn-build" >"$work/sbn-build.log"
   cmake --install "$work/sbn-build" >"$work/sbn-install.log"
 }
