@@ -21,9 +21,18 @@ set_source_files_properties(native_kernel.cpp PROPERTIES COMPILE_DEFINITIONS
 set_source_files_properties(native_kernel_512.cpp PROPERTIES
   COMPILE_OPTIONS "-mprefer-vector-width=512"
   COMPILE_DEFINITIONS "SBN_VARIANT=kNativeWidth512;SBN_VARIANT_NAME=\"native 512-bit\";SBN_VARIANT_FLAGS=\"${_flags} -mprefer-vector-width=512\"")
+# GCC 14 with -march=native on a CPU with AVX10.1 keeps AVX10 (EVEX, masks, 32 registers)
+# despite -mno-avx512f; -mno-avx10.1-256 (which GCC 12 does not know) takes it out too.
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-mno-avx10.1-256 SBN_HAS_MNO_AVX10)
+set(_avx2_opts -mno-avx512f)
+if(SBN_HAS_MNO_AVX10)
+  list(APPEND _avx2_opts -mno-avx10.1-256)
+endif()
+list(JOIN _avx2_opts " " _avx2_flags)
 set_source_files_properties(native_kernel_avx2.cpp PROPERTIES
-  COMPILE_OPTIONS "-mno-avx512f"
-  COMPILE_DEFINITIONS "SBN_VARIANT=kNativeAvx2;SBN_VARIANT_NAME=\"native AVX2\";SBN_VARIANT_FLAGS=\"${_flags} -mno-avx512f\"")
+  COMPILE_OPTIONS "${_avx2_opts}"
+  COMPILE_DEFINITIONS "SBN_VARIANT=kNativeAvx2;SBN_VARIANT_NAME=\"native AVX2\";SBN_VARIANT_FLAGS=\"${_flags} ${_avx2_flags}\"")
 
 add_executable(sbn-speed sbn_speed.cpp)
 target_compile_options(sbn-speed PRIVATE ${SBN_NATIVE_FLAGS})
