@@ -34,8 +34,9 @@ typedef enum sbn_table_error {
   SBN_TABLE_TRAILING_BYTES = 11,
   SBN_TABLE_CHECKSUM_MISMATCH = 12,
   SBN_TABLE_NOT_UNIT_VECTOR = 13,
-  SBN_TABLE_OUT_OF_MEMORY = 14,
-  SBN_TABLE_OTHER_ERROR = 15 /* an error this header does not know (a newer loader) */
+  SBN_TABLE_BAD_QS = 14, /* qs is NaN, infinite or negative (sbn::TableError::BadQs) */
+  SBN_TABLE_OUT_OF_MEMORY = 15,
+  SBN_TABLE_OTHER_ERROR = 16 /* an error this header does not know (a newer loader) */
 } sbn_table_error;
 
 /* Payload encodings (the .bin's encoding field). */
