@@ -1,6 +1,6 @@
 add_library(sbn_baker STATIC size_spec.cpp tuner.cpp)
 target_include_directories(sbn_baker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sbn_baker PUBLIC sbn_simulation sbn_metrics)
+target_link_libraries(sbn_baker PUBLIC sbn_simulation sbn_descent sbn_metrics sbn_quality)
 
 add_executable(sbn-bake sbn_bake.cpp)
 target_link_libraries(sbn-bake PRIVATE sbn_baker sbn_tables sbn_cli)

@@ -9,6 +9,7 @@
 #include "cli/args.h"
 #include "cli/device_options.h"
 #include "metrics/energy.h"
+#include "metrics/structure.h"
 #include "sets/basic_sets.h"
 #include "size_spec.h"
 #include "tables/manifest.h"
@@ -22,8 +23,10 @@ const char* kVersion = "sbn-bake 0.1.0";
 const char* kHelp =
     "usage: sbn-bake --sizes SPEC [--out DIR] [options]\n"
     "\n"
-    "Bakes one spherical blue noise point set per size, with qs tuned per size, into DIR\n"
-    "(default tables/): sbn_NNNN.h (C/C++ and GLSL), sbn_NNNN.bin, sbn_tables.h and\n"
+    "Bakes one spherical blue noise point set per size into DIR (default tables/). Each size:\n"
+    "seeded random starts (structure-free), the paper's dynamics with qs tuned per size, then a\n"
+    "double-precision descent of eq. 4 to a local minimum; the lowest energy is kept. Writes\n"
+    "sbn_NNNN.h (C/C++ and GLSL), sbn_NNNN.bin, sbn_tables.h and\n"
     "manifest.json. Sizes whose files already match the manifest and these settings are\n"
     "kept unless --force.\n"
     "\n"
@@ -31,19 +34,17 @@ const char* kHelp =
     "                       each size 2..65536\n"
     "  --out DIR            output directory (default tables)\n"
     "  --law L              inverse-square (default), cosine, cosine-all\n"
-    "  --iterations K       iteration limit per candidate (default 2000)\n"
-    "  --candidates C       qs candidates per start (default 4)\n"
-    "  --seed S             seed of the random start (default 1)\n"
-    "  --random-start-max-n M  try seeded random starts only up to N = M (default 1024);\n"
-    "                       above, only the spherical Fibonacci warm start, which keeps\n"
-    "                       some of its spiral order\n"
+    "  --iterations K       dynamics iteration limit per candidate (default 2000)\n"
+    "  --candidates C       qs candidates on the first start (default 2)\n"
+    "  --descent-iterations K  L-BFGS iteration limit of the eq. 4 descent (default 3000)\n"
+    "  --seed S             seed of the first random start (default 1; more starts use S+1, ...)\n"
     "  --force              re-bake sizes that are already current\n";
 
 using Clock = std::chrono::steady_clock;
 
 int bake(int argc, char** argv) {
   using namespace sbn;
-  std::set<std::string> options = {"sizes", "out", "law", "iterations", "candidates", "seed", "random-start-max-n"};
+  std::set<std::string> options = {"sizes", "out", "law", "iterations", "candidates", "seed", "descent-iterations"};
   std::set<std::string> flags = {"help", "force"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
@@ -61,8 +62,8 @@ int bake(int argc, char** argv) {
   settings.max_iterations = uint32_t(args.integer("iterations", settings.max_iterations, 1, 1000000));
   settings.steps_per_start = uint32_t(args.integer("candidates", settings.steps_per_start, 1, 64));
   settings.seed = args.integer("seed", settings.seed, 0, UINT64_MAX);
-  settings.random_start_max_n =
-      uint32_t(args.integer("random-start-max-n", settings.random_start_max_n, 0, kMaxBakeSize));
+  settings.descent.max_iterations =
+      uint32_t(args.integer("descent-iterations", settings.descent.max_iterations, 1, 1000000));
   bool force = args.has("force");
 
   // The flags that change the result; they go into every regenerating command.
@@ -71,8 +72,8 @@ int bake(int argc, char** argv) {
   if (args.has("iterations")) setting_flags += " --iterations " + std::to_string(settings.max_iterations);
   if (args.has("candidates")) setting_flags += " --candidates " + std::to_string(settings.steps_per_start);
   if (args.has("seed")) setting_flags += " --seed " + std::to_string(settings.seed);
-  if (args.has("random-start-max-n"))
-    setting_flags += " --random-start-max-n " + std::to_string(settings.random_start_max_n);
+  if (args.has("descent-iterations"))
+    setting_flags += " --descent-iterations " + std::to_string(settings.descent.max_iterations);
 
   std::string list;
   for (uint32_t n : sizes) list += (list.empty() ? "" : " ") + std::to_string(n);
@@ -92,11 +93,12 @@ int bake(int argc, char** argv) {
                                   {"tolerance", settings.tolerance},
                                   {"check_every", settings.check_every},
                                   {"plateau", settings.plateau},
-                                  {"candidates_per_start", settings.steps_per_start},
-                                  {"random_start_max_n", settings.random_start_max_n},
+                                  {"candidates_first_start", settings.steps_per_start},
                                   {"seed", settings.seed},
-                                  {"extra_seeds", settings.extra_seeds},
-                                  {"extra_seeds_max_n", settings.extra_seeds_max_n},
+                                  {"descent", {{"method", "lbfgs-double"},
+                                               {"max_iterations", settings.descent.max_iterations},
+                                               {"energy_stall", settings.descent.energy_stall},
+                                               {"memory", settings.descent.memory}}},
                                   {"device", device.name()},
                                   {"tool_version", kVersion}};
 
@@ -139,8 +141,13 @@ int bake(int argc, char** argv) {
     }
     auto progress = [&](const Candidate& c) {
       double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-      std::fprintf(stderr, "[%zu/%zu] N=%u start=%s qs=%.4g iterations=%u stop=%s E=%.6e (%.1fs elapsed)\n",
-                   idx + 1, sizes.size(), n, c.start.c_str(), c.qs, c.iterations, c.stop.c_str(), c.energy, elapsed);
+      if (c.descended)
+        std::fprintf(stderr, "[%zu/%zu] N=%u start=%s eq.4 descent: %u iterations, %s, E=%.6e (%.1fs elapsed)\n",
+                     idx + 1, sizes.size(), n, c.start.c_str(), c.descent.iterations, c.descent.stop.c_str(), c.energy,
+                     elapsed);
+      else
+        std::fprintf(stderr, "[%zu/%zu] N=%u start=%s qs=%.4g dynamics: %u iterations, %s, E=%.6e (%.1fs elapsed)\n",
+                     idx + 1, sizes.size(), n, c.start.c_str(), c.qs, c.iterations, c.stop.c_str(), c.energy, elapsed);
     };
     TuneResult r = tune_size(device, n, settings, progress);
     double fib = energy(fibonacci_points(n));
@@ -168,14 +175,37 @@ int bake(int argc, char** argv) {
       unit.push_back(glm::dvec3(f));
     }
     b.table.energy = energy(unit);
+    auto ms = [](double sec) { return std::round(sec * 1000) / 1000; };
+    auto descent_json = [&](const DescentResult& d) {
+      return nlohmann::json{{"iterations", d.iterations}, {"evaluations", d.evaluations}, {"stop", d.stop},
+                            {"energy", d.energy_after}, {"gradient_rms", d.gradient_rms}, {"seconds", ms(d.seconds)}};
+    };
     nlohmann::json tried = nlohmann::json::array();
-    for (const auto& c : r.tried)
-      tried.push_back({{"start", c.start}, {"qs", c.qs}, {"iterations", c.iterations}, {"stop", c.stop},
-                       {"energy", c.energy}, {"seconds", std::round(c.seconds * 1000) / 1000}});
+    for (const auto& c : r.tried) {
+      nlohmann::json t = {{"start", c.start}, {"qs", c.qs}, {"iterations", c.iterations}, {"stop", c.stop},
+                          {"dynamics_energy", c.dynamics_energy}, {"seconds", ms(c.seconds)}};
+      if (c.descended) t["descent"] = descent_json(c.descent);
+      tried.push_back(t);
+    }
+    StructureReport st = measure_structure(unit, r.start);
+    const Candidate& best = r.best;
+    nlohmann::json descent_stage = {{"stage", "eq4-descent"}, {"method", "lbfgs-double"}};
+    descent_stage.update(descent_json(best.descent));
     b.tuning = {{"settings", settings_json},
-                {"start", r.best.start},
-                {"iterations", r.best.iterations},
-                {"seconds", std::round(r.seconds * 1000) / 1000},
+                {"start", best.start},
+                {"stages", nlohmann::json::array(
+                               {{{"stage", "paper-dynamics"}, {"law", law_name(settings.law)}, {"qs", best.qs},
+                                 {"iterations", best.iterations}, {"stop", best.stop},
+                                 {"energy", best.dynamics_energy}, {"seconds", ms(best.seconds)}},
+                                descent_stage})},
+                {"iterations", best.iterations},
+                {"structure", {{"spectral_roughness", st.roughness},
+                               {"roughness_judged", st.roughness_judged},
+                               {"neighbour_memory", st.memory},
+                               {"antipodal_fraction", st.antipodal},
+                               {"structured", st.structured},
+                               {"verdict", st.verdict}}},
+                {"seconds", ms(r.seconds)},
                 {"fibonacci_energy", fib},
                 {"candidates", tried}};
     b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out + setting_flags;

@@ -3,21 +3,27 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <map>
 
 #include "metrics/energy.h"
 #include "sets/basic_sets.h"
 #include "simulation/gpu_simulation.h"
+#include "simulation/run_to_plateau.h"
 
 namespace sbn {
+
+uint32_t random_starts(uint32_t n) {
+  if (n <= 256) return 8;
+  if (n <= 1024) return 3;
+  return 1;
+}
 
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// One candidate: runs until converged, plateau or the iteration limit.
-Candidate run_candidate(const Device& device, const TuneSettings& s, const std::string& start_name,
-                        const Points& start, double qs, Points& out) {
+// Stage 1: the paper's dynamics from one start, until converged, plateau or the limit.
+Candidate run_dynamics(const Device& device, const TuneSettings& s, const std::string& start_name,
+                       const Points& start, double qs, Points& out) {
   auto t0 = Clock::now();
   SimParams p;
   p.law = s.law;
@@ -25,20 +31,16 @@ Candidate run_candidate(const Device& device, const TuneSettings& s, const std::
   p.max_iterations = s.max_iterations;
   p.tolerance = s.tolerance;
   GpuSimulation sim(device, p, start);
-  uint32_t iterations = 0;
-  std::string stop = "iteration-limit";
-  double e_prev = energy(start), e_now = e_prev;
-  out = start;
-  while (iterations < p.max_iterations) {
-    RunResult r = sim.run(std::min(s.check_every, p.max_iterations - iterations));
-    iterations += r.iterations;
-    out = sim.positions();
-    e_now = energy(out);
-    if (r.reason == StopReason::Converged) { stop = "converged"; break; }
-    if ((e_prev - e_now) < s.plateau * e_now) { stop = "plateau"; break; }
-    e_prev = e_now;
-  }
-  return {start_name, qs, iterations, stop, e_now, since(t0)};
+  PlateauRun run = run_to_plateau(sim, {s.max_iterations, s.check_every, s.plateau});
+  out = sim.positions();
+  Candidate c;
+  c.start = start_name;
+  c.qs = qs;
+  c.iterations = run.run.iterations;
+  c.stop = run.stop;
+  c.dynamics_energy = c.energy = run.energy;
+  c.seconds = since(t0);
+  return c;
 }
 }  // namespace
 
@@ -47,49 +49,62 @@ TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
   auto t0 = Clock::now();
   TuneResult result;
   result.best.energy = INFINITY;
-  auto evaluate = [&](const std::string& name, const Points& start, double qs) {
-    Points pts;
-    Candidate c = run_candidate(device, s, name, start, qs, pts);
-    result.tried.push_back(c);
+  double best_qs = default_qs(n, s.law);
+  for (uint32_t k = 0; k < random_starts(n); ++k) {
+    std::string name = "random:" + std::to_string(s.seed + k);
+    Points start = random_points(n, s.seed + k);
+    // Stage 1. On the first start, walk log qs from the default in steps of sqrt(2) (the
+    // default, one step down, then on in the better direction while it improves); the
+    // other starts use the best qs found.
+    std::vector<Candidate> cands;
+    std::vector<Points> sets;
+    auto dynamics = [&](double qs) {
+      Points pts;
+      cands.push_back(run_dynamics(device, s, name, start, qs, pts));
+      sets.push_back(std::move(pts));
+      progress(cands.back());
+      return cands.back().energy;
+    };
+    if (k == 0) {
+      auto qs_at = [&](int step) { return default_qs(n, s.law) * std::pow(std::sqrt(2.0), step); };
+      // Above N = 1024 one candidate: the eq. 4 descent after it evens out what a second qs
+      // would win (measured in docs/baking.md), and each candidate costs a minute there.
+      uint32_t budget = n > 1024 ? 1 : s.steps_per_start;
+      int at = 0;
+      double e = dynamics(qs_at(0));
+      if (--budget > 0) {
+        double down = dynamics(qs_at(-1));
+        --budget;
+        int dir = down < e ? -1 : +1;
+        if (dir < 0) at = -1, e = down;
+        while (budget-- > 0) {
+          double next = dynamics(qs_at(at + dir));
+          if (!(next < e)) break;
+          at += dir, e = next;
+        }
+      }
+      best_qs = qs_at(at);
+    } else {
+      dynamics(best_qs);
+    }
+    size_t b = size_t(std::min_element(cands.begin(), cands.end(),
+                                       [](const Candidate& x, const Candidate& y) { return x.energy < y.energy; }) -
+                      cands.begin());
+    // Stage 2 on this start's best set.
+    Candidate& c = cands[b];
+    c.descent = descend_energy(sets[b], s.descent);
+    c.descended = true;
+    c.energy = c.descent.energy_after;
+    Points final_points = std::move(c.descent.points);
+    c.descent.points.clear();
+    progress(c);
     if (c.energy < result.best.energy) {
       result.best = c;
-      result.points = std::move(pts);
+      result.points = std::move(final_points);
+      result.start = start;
     }
-    progress(c);
-    return c.energy;
-  };
-
-  std::vector<std::pair<std::string, Points>> searched = {{"fibonacci", fibonacci_points(n)}};
-  if (n <= s.random_start_max_n)
-    searched.push_back({"random:" + std::to_string(s.seed), random_points(n, s.seed)});
-
-  for (const auto& [name, start] : searched) {
-    // Walk in log qs from the default in steps of sqrt(2): the default, one step down,
-    // then onwards in the better direction while the energy improves.
-    auto qs_at = [&](int k) { return default_qs(n, s.law) * std::pow(std::sqrt(2.0), k); };
-    uint32_t budget = s.steps_per_start;
-    int k = 0;
-    double e = evaluate(name, start, qs_at(0));
-    if (--budget == 0) continue;
-    double down = evaluate(name, start, qs_at(-1));
-    --budget;
-    int dir = down < e ? -1 : +1;
-    if (dir < 0) { k = -1; e = down; }
-    while (budget > 0) {
-      double next = evaluate(name, start, qs_at(k + dir));
-      --budget;
-      if (!(next < e)) break;
-      k += dir;
-      e = next;
-    }
+    result.tried.insert(result.tried.end(), cands.begin(), cands.end());
   }
-
-  // Small sets have many local minima and cost little: more seeded random starts, each at
-  // the best qs found so far.
-  if (n <= s.extra_seeds_max_n && n <= s.random_start_max_n)
-    for (uint32_t i = 1; i <= s.extra_seeds; ++i)
-      evaluate("random:" + std::to_string(s.seed + i), random_points(n, s.seed + i), result.best.qs);
-
   result.seconds = since(t0);
   return result;
 }

@@ -1,6 +1,7 @@
 #pragma once
-// Per-size tuning of the charge qs: runs the simulation for a few candidates and keeps the
-// lowest energy (eq. 4). The search is documented in docs/baking.md.
+// Per-size tuning: structure-free (seeded random) starts, the paper's dynamics with the
+// charge qs searched per size (stage 1), then a double-precision descent of eq. 4 itself
+// (stage 2); the lowest final energy wins. The search is documented in docs/baking.md.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -8,43 +9,48 @@
 
 #include "device/device.h"
 #include "sets/point_set.h"
+#include "simulation/energy_descent.h"
 #include "simulation/params.h"
 
 namespace sbn {
 
 struct TuneSettings {
   Law law = Law::InverseSquare;
-  uint32_t max_iterations = 2000;    // per candidate
+  uint32_t max_iterations = 2000;    // stage 1, per candidate
   double tolerance = 1e-6;           // rad; a candidate stops once no point moves more
   // ... or once `check_every` more iterations lowered the energy by less than this (relative).
   uint32_t check_every = 200;
-  double plateau = 1e-5;
-  uint32_t steps_per_start = 4;      // qs candidates per start
-  // Seeded random starts only up to this N: above it they cost more iterations than they
-  // win. Raise it (--random-start-max-n) for large tables free of Fibonacci's spiral order.
-  uint32_t random_start_max_n = 1024;
-  uint64_t seed = 1;
-  uint32_t extra_seeds = 8;          // further random starts (seeds seed+1..), at the best qs so far
-  uint32_t extra_seeds_max_n = 512;  // ... only up to this N
+  double plateau = 1e-4;
+  uint32_t steps_per_start = 2;      // qs candidates on the first start (1 above N = 1024)
+  uint64_t seed = 1;                 // random starts use seeds seed, seed+1, ...
+  // Stage 2: the descent of eq. 4, run on the best stage-1 set of every start.
+  DescentSettings descent;
 };
 
+// Seeded random starts tried at size n: many where sets are cheap and minima many.
+uint32_t random_starts(uint32_t n);
+
 struct Candidate {
-  std::string start;  // "fibonacci" or "random:SEED"
+  std::string start;            // "random:SEED"
   double qs = 0;
-  uint32_t iterations = 0;
-  std::string stop;
-  double energy = 0;
-  double seconds = 0;
+  uint32_t iterations = 0;      // stage 1
+  std::string stop;             // stage 1: converged, plateau or iteration-limit
+  double dynamics_energy = 0;   // after stage 1
+  double seconds = 0;           // stage 1
+  bool descended = false;       // stage 2 ran on this candidate
+  DescentResult descent;        // stage 2 (points cleared)
+  double energy = 0;            // final: after stage 2 if it ran, else after stage 1
 };
 
 struct TuneResult {
   Points points;
+  Points start;  // the best candidate's start (for the structure measure)
   Candidate best;
   std::vector<Candidate> tried;
   double seconds = 0;
 };
 
-// progress(candidate_index, candidate) is called after each candidate.
+// progress is called after each candidate's stage 1, and after each stage 2.
 TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& settings,
                      const std::function<void(const Candidate&)>& progress);
 

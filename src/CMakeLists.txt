@@ -16,6 +16,12 @@ target_link_libraries(sbn_device PUBLIC Vulkan::Vulkan)
 add_library(sbn_simulation STATIC simulation/params.cpp simulation/cpu_twin.cpp simulation/gpu_simulation.cpp)
 target_link_libraries(sbn_simulation PUBLIC sbn_device sbn_sets PRIVATE sbn_shaders OpenMP::OpenMP_CXX)
 
+# The double-precision descent of eq. 4 (the bake's last stage): CPU only, no Vulkan.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LBFGS REQUIRED IMPORTED_TARGET liblbfgs)
+add_library(sbn_descent STATIC simulation/energy_descent.cpp)
+target_link_libraries(sbn_descent PUBLIC sbn_sets PRIVATE sbn_metrics PkgConfig::LBFGS OpenMP::OpenMP_CXX)
+
 # Argument parsing alone (no Vulkan), and the device options on top of it.
 add_library(sbn_args STATIC cli/args.cpp)
 target_include_directories(sbn_args PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -29,5 +35,8 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/tables/tables.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake OPTIONAL)
 
 add_executable(sbn-gen cli/sbn_gen.cpp)
-target_link_libraries(sbn-gen PRIVATE sbn_cli sbn_simulation sbn_metrics sbn_peers)
+target_link_libraries(sbn-gen PRIVATE sbn_cli sbn_simulation sbn_descent sbn_metrics sbn_peers)
 
+
+add_executable(sbn-descend cli/sbn_descend.cpp)
+target_link_libraries(sbn-descend PRIVATE sbn_args sbn_descent sbn_sets)

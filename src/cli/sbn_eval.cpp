@@ -10,6 +10,7 @@
 #include "metrics/quality.h"
 #include "metrics/pair_correlation.h"
 #include "metrics/spectrum.h"
+#include "metrics/structure.h"
 #include "sets/point_file.h"
 
 namespace {
@@ -21,6 +22,8 @@ Quality metrics of point sets on the unit sphere (files of "x y z" lines).
 
   --json            one JSON array, an object per file, instead of text
   --spectrum L      also the angular power spectrum P(l), l = 0..L (O(N^2 L))
+  --start FILE      the set's start (same N, same order): also measure how much of its
+                    neighbour pattern survived (structure, docs/structure.md)
   --pcf BINS        also the pair-correlation function, BINS angle bins
   --pcf-max ANGLE   its range in radians (default min(pi, 8 sqrt(4 pi / N)))
   --caps M          cap centres for the cap discrepancy (default 1024)
@@ -31,7 +34,10 @@ Quality metrics of point sets on the unit sphere (files of "x y z" lines).
 Metrics: energy (paper eq. 4) and its ratio to 0.8936 N^-3/4; separation (min geodesic
 distance, rad) and times sqrt(N); covering radius (exact, from the spherical Voronoi
 cells) and times sqrt(N); mesh ratio = covering / (separation / 2); cap discrepancy
-(sup over M centres, all heights: a lower bound); integration errors (mean, rms, max
+(sup over M centres, all heights: a lower bound); structure: spectral roughness around
+the blue-noise ring (> 0.55 flags global order, judged from N = 512), the share of points in
+antipodal pairs, and with --start the share of 6-nearest-neighbour pairs kept from the start
+(> 0.8 flags it; docs/structure.md); integration errors (mean, rms, max
 |error| over K rotations) of a polynomial, tanh steps, cap indicators, and Y_l0 for
 l = 1, 2, 4, 8 (see src/metrics/integration.h for the integrands and their integrals).
 Bad input: one line "sbn-eval: ..." on stderr, exit code 2.
@@ -41,6 +47,7 @@ struct Extras {
   uint32_t spectrum_l = 0, pcf_bins = 0;
   bool spectrum = false, pcf = false;
   double pcf_max = -1;  // < 0: the default range for the file's N
+  sbn::Points start;     // empty: no --start
 };
 
 double pcf_range(const Extras& x, size_t n) {
@@ -66,6 +73,10 @@ nlohmann::json to_json(const std::string& path, const sbn::Points& pts, const sb
   j["seed"] = o.seed;
   for (const auto& e : r.integration)
     j["integration"][e.name] = {{"exact", e.exact}, {"mean_abs", e.mean_abs}, {"rms", e.rms}, {"max_abs", e.max_abs}};
+  auto st = sbn::measure_structure(pts, x.start);
+  j["structure"] = {{"spectral_roughness", st.roughness}, {"roughness_judged", st.roughness_judged},
+                    {"antipodal_fraction", st.antipodal}, {"structured", st.structured}, {"verdict", st.verdict}};
+  if (st.memory >= 0) j["structure"]["neighbour_memory"] = st.memory;
   if (x.spectrum) j["spectrum"] = sbn::angular_power_spectrum(pts, x.spectrum_l);
   if (x.pcf) {
     auto p = sbn::pair_correlation(pts, x.pcf_bins, pcf_range(x, pts.size()));
@@ -88,6 +99,11 @@ void print_text(const std::string& path, const sbn::Points& pts, const sbn::Qual
   std::printf("    %-12s %14s %12s %12s %12s\n", "integrand", "exact", "mean|err|", "rms", "max|err|");
   for (const auto& e : r.integration)
     std::printf("    %-12s %14.10f %12.4e %12.4e %12.4e\n", e.name.c_str(), e.exact, e.mean_abs, e.rms, e.max_abs);
+  auto st = sbn::measure_structure(pts, x.start);
+  std::printf("  structure         %s (spectral roughness %.3f%s, antipodal pairs %.3f", st.verdict.c_str(),
+              st.roughness, st.roughness_judged ? "" : " not judged below N = 512", st.antipodal);
+  if (st.memory >= 0) std::printf(", neighbour memory %.3f", st.memory);
+  std::printf(")\n");
   if (x.spectrum) {
     std::printf("  spectrum P(l):\n");
     auto s = sbn::angular_power_spectrum(pts, x.spectrum_l);
@@ -102,7 +118,7 @@ void print_text(const std::string& path, const sbn::Points& pts, const sbn::Qual
 }
 
 int run(int argc, char** argv) {
-  sbn::Args args(argc, argv, {"spectrum", "pcf", "pcf-max", "caps", "rotations", "seed"}, {"json", "help"});
+  sbn::Args args(argc, argv, {"spectrum", "pcf", "pcf-max", "caps", "rotations", "seed", "start"}, {"json", "help"});
   if (args.has("help")) {
     std::fputs(kUsage, stdout);
     return 0;
@@ -121,6 +137,13 @@ int run(int argc, char** argv) {
   // Read everything first: a bad file stops the run before any output.
   std::vector<sbn::Points> sets;
   for (const auto& path : args.positional()) sets.push_back(sbn::read_point_file(path));
+  if (args.has("start")) {
+    x.start = sbn::read_point_file(args.get("start", ""));
+    for (size_t k = 0; k < sets.size(); ++k)
+      if (sets[k].size() != x.start.size())
+        throw sbn::UsageError("--start has " + std::to_string(x.start.size()) + " points but " +
+                              args.positional()[k] + " has " + std::to_string(sets[k].size()));
+  }
   nlohmann::json all = nlohmann::json::array();
   for (size_t k = 0; k < sets.size(); ++k) {
     const auto& path = args.positional()[k];

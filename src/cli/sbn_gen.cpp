@@ -11,7 +11,9 @@
 #include "sets/named_sets.h"
 #include "sets/point_file.h"
 #include "simulation/cpu_twin.h"
+#include "simulation/energy_descent.h"
 #include "simulation/gpu_simulation.h"
+#include "simulation/run_to_plateau.h"
 
 namespace {
 
@@ -29,9 +31,13 @@ const char* kHelp =
     "  --dt T               time step (default 1e-3)\n"
     "  --max-step D         max angular displacement per iteration, rad (default 1.6e-3)\n"
     "  --damping S          velocity kept per iteration (default 0.95)\n"
-    "  --iterations K       iteration limit (default 4000)\n"
+    "  --iterations K       iteration limit of the dynamics (default 4000)\n"
     "  --tolerance TOL      stop once no point moves more than TOL rad in an iteration\n"
-    "                       (default 1e-6; 0 runs all K iterations)\n"
+    "                       (default 1e-6; 0 disables)\n"
+    "  --plateau REL        ... or once 200 iterations lowered eq. 4 by less than REL,\n"
+    "                       relative (default 1e-4; 0 disables). With both 0, all K run\n"
+    "  --descent-iterations K  then descend eq. 4 itself in double precision (L-BFGS) for\n"
+    "                       at most K iterations (default 3000; 0: the paper's dynamics only)\n"
     "  --init I             random (default), fibonacci, or a point file\n"
     "  --seed S             seed of the random start / random method (default 1)\n"
     "  --engine E           gpu (Vulkan, default) or cpu (the double-precision twin)\n";
@@ -39,7 +45,8 @@ const char* kHelp =
 int gen(int argc, char** argv) {
   using namespace sbn;
   std::set<std::string> options = {"method", "n",    "law",  "qs",   "dt",     "max-step", "damping",
-                                   "iterations", "tolerance", "init", "seed", "out", "engine"};
+                                   "iterations", "tolerance", "plateau", "descent-iterations",
+                                   "init", "seed", "out", "engine"};
   std::set<std::string> flags = {"help"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
@@ -66,6 +73,9 @@ int gen(int argc, char** argv) {
   p.damping = args.number("damping", p.damping, 0.0, 1.0);
   p.max_iterations = uint32_t(args.integer("iterations", 4000, 0, 100000000));
   p.tolerance = args.number("tolerance", 1e-6, 0.0, 1.0);
+  const double plateau = args.number("plateau", PlateauRule{}.plateau, 0.0, 1.0);
+  DescentSettings descent;
+  descent.max_iterations = uint32_t(args.integer("descent-iterations", descent.max_iterations, 0, 100000000));
   std::string engine = args.get("engine", "gpu");
   if (engine != "gpu" && engine != "cpu") throw UsageError("unknown --engine '" + engine + "' (gpu or cpu)");
   if (args.has("qs") && !(p.qs > 0.0)) throw UsageError("--qs must be > 0");
@@ -87,32 +97,43 @@ int gen(int argc, char** argv) {
     if (start.size() != n)
       throw UsageError("--init file '" + init + "' holds " + std::to_string(start.size()) + " points, --n is " +
                        std::to_string(n));
-    RunResult r;
+    PlateauRule rule;
+    rule.max_iterations = p.max_iterations;
+    rule.plateau = plateau;
+    PlateauRun run;
+    auto dynamics = [&](auto& sim) {
+      if (sim.start_report().jittered) std::fprintf(stderr, "sbn-gen: %s\n", describe(sim.start_report()).c_str());
+      run = run_to_plateau(sim, rule);
+      points = sim.positions();
+    };
     std::string device_name;
     double qs;
     if (engine == "gpu") {
       DeviceSession s = open_device(args);
       GpuSimulation sim(*s.device, p, start);
-      if (sim.start_report().jittered) std::fprintf(stderr, "sbn-gen: %s\n", describe(sim.start_report()).c_str());
-      r = sim.run(p.max_iterations);
-      points = sim.positions();
+      dynamics(sim);
       device_name = s.device->name();
       qs = sim.qs();
     } else {
       CpuSimulation sim(p, start);
-      if (sim.start_report().jittered) std::fprintf(stderr, "sbn-gen: %s\n", describe(sim.start_report()).c_str());
-      r = sim.run(p.max_iterations);
-      points = sim.positions();
+      dynamics(sim);
       device_name = "cpu-twin (double)";
-      qs = p.qs > 0 ? p.qs : default_qs(n, p.law);
+      qs = sim.qs();
+    }
+    const RunResult& r = run.run;
+    double dynamics_energy = run.energy;
+    char stage2[160] = " descent=off";
+    if (descent.max_iterations > 0) {
+      DescentResult d = descend_energy(points, descent);
+      points = d.points;
+      std::snprintf(stage2, sizeof stage2, " descent_iterations=%u descent_stop=%s", d.iterations, d.stop.c_str());
     }
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::snprintf(buf, sizeof buf,
-                  "method=sbn N=%u law=%s qs=%g dt=%g iterations=%u stop=%s last_step=%.3e energy=%.6e "
-                  "wall=%.3fs device_time=%.3fs device=\"%s\"",
-                  n, std::string(law_name(p.law)).c_str(), qs, p.dt, r.iterations,
-                  std::string(stop_reason_name(r.reason)).c_str(), r.last_max_step, energy(points), secs,
-                  r.device_seconds, device_name.c_str());
+                  "method=sbn N=%u law=%s qs=%g dt=%g iterations=%u stop=%s last_step=%.3e "
+                  "dynamics_energy=%.6e%s energy=%.6e wall=%.3fs device_time=%.3fs device=\"%s\"",
+                  n, std::string(law_name(p.law)).c_str(), qs, p.dt, r.iterations, run.stop.c_str(), r.last_max_step,
+                  dynamics_energy, stage2, energy(points), secs, r.device_seconds, device_name.c_str());
     summary = buf;
   }
   if (out == "-") {

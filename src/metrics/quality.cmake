@@ -7,6 +7,7 @@ add_library(sbn_quality STATIC
             ${CMAKE_CURRENT_LIST_DIR}/rotation.cpp
             ${CMAKE_CURRENT_LIST_DIR}/cap_discrepancy.cpp
             ${CMAKE_CURRENT_LIST_DIR}/spectrum.cpp
+            ${CMAKE_CURRENT_LIST_DIR}/structure.cpp
             ${CMAKE_CURRENT_LIST_DIR}/pair_correlation.cpp
             ${CMAKE_CURRENT_LIST_DIR}/integration.cpp
             ${CMAKE_CURRENT_LIST_DIR}/quality.cpp)

@@ -14,3 +14,8 @@ add_test(NAME baker.committed_set_verifies
 add_test(NAME baker.sbn_bake_interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sbn_bake_interrupt_test.sh $<TARGET_FILE:sbn-bake> $<TARGET_FILE:sbn-table>)
 set_tests_properties(baker.sbn_bake_interrupt PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
+
+add_executable(committed_tables_tests committed_tables_test.cpp)
+target_link_libraries(committed_tables_tests PRIVATE sbn_tables sbn_quality sbn_descent GTest::gtest_main)
+target_compile_definitions(committed_tables_tests PRIVATE SBN_COMMITTED_TABLES="${PROJECT_SOURCE_DIR}/tables")
+gtest_discover_tests(committed_tables_tests TEST_PREFIX baker. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")

@@ -1,0 +1,57 @@
+// sbn-descend: runs the double-precision descent of eq. 4 (the bake's last stage) on a point
+// file, and reports how far the energy fell: the check that a table sits at a local minimum.
+#include <cstdio>
+#include <string>
+
+#include "cli/args.h"
+#include "sets/point_file.h"
+#include "simulation/energy_descent.h"
+
+namespace {
+
+const char* kHelp =
+    "usage: sbn-descend FILE [--iterations K] [--check REL] [--out OUT]\n"
+    "\n"
+    "Descends eq. 4 (E_N = sqrt(4/3 - sum |x_i - x_j| / N^2)) from the points in FILE (\"x y z\"\n"
+    "lines; for a baked table: sbn-table dump tables/sbn_0256.bin > p.txt) with double-precision\n"
+    "L-BFGS and prints N, the energy before and after, the relative drop, iterations and the\n"
+    "final rms tangential gradient.\n"
+    "\n"
+    "  --iterations K  L-BFGS iteration limit (default 400)\n"
+    "  --stall REL     stop once 10 iterations lowered the energy by less than REL, relative\n"
+    "                  (default 1e-10; 0 runs all K unless the line search gives out)\n"
+    "  --check REL     exit code 1 if the energy fell by more than REL (relative): FILE was\n"
+    "                  not at a local minimum of eq. 4 to that tolerance\n"
+    "  --out OUT       write the descended points (9 significant digits)\n";
+
+int run(int argc, char** argv) {
+  sbn::Args args(argc, argv, {"iterations", "stall", "check", "out"}, {"help"});
+  if (args.has("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (args.positional().size() != 1) throw sbn::UsageError("give exactly one point file (see --help)");
+  sbn::DescentSettings s;
+  s.max_iterations = uint32_t(args.integer("iterations", 400, 1, 1000000));
+  s.energy_stall = args.number("stall", s.energy_stall, 0, 1);
+  double check = args.number("check", -1, 0, 1);
+  sbn::Points pts = sbn::read_point_file(args.positional()[0]);
+  if (pts.size() < 2) throw sbn::UsageError(args.positional()[0] + ": needs at least 2 points");
+  sbn::DescentResult r = sbn::descend_energy(pts, s);
+  if (args.has("out")) sbn::write_point_file(args.get("out", ""), r.points);
+  double drop = (r.energy_before - r.energy_after) / r.energy_before;
+  std::printf("N=%zu energy_before=%.9e energy_after=%.9e relative_drop=%.3e iterations=%u evaluations=%u "
+              "stop=%s gradient_rms=%.3e seconds=%.2f\n",
+              pts.size(), r.energy_before, r.energy_after, drop, r.iterations, r.evaluations, r.stop.c_str(),
+              r.gradient_rms, r.seconds);
+  if (check >= 0 && drop > check) {
+    std::fprintf(stderr, "sbn-descend: %s is not at a local minimum: the energy fell by %.3e > %.3e\n",
+                 args.positional()[0].c_str(), drop, check);
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return sbn::run_cli("sbn-descend", run, argc, argv); }

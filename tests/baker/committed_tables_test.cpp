@@ -1,0 +1,76 @@
+// Property tests of the committed tables/ (the product): structure-free, at a local minimum
+// of eq. 4, and below the tables they replaced. Reads tables/ only; no Vulkan.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "metrics/energy.h"
+#include "metrics/structure.h"
+#include "simulation/energy_descent.h"
+#include "tables/manifest.h"
+#include "tables/table_loader.h"
+
+namespace sbn {
+namespace {
+
+const std::string kDir = SBN_COMMITTED_TABLES;
+
+Points points_of(const ManifestEntry& e) {
+  TableLoad load = load_table(kDir + "/" + e.bin);
+  EXPECT_TRUE(load.ok()) << e.bin << ": " << load.message;
+  Points p;
+  for (size_t i = 0; i + 2 < load.table.xyz.size(); i += 3)
+    p.push_back(glm::dvec3(load.table.xyz[i], load.table.xyz[i + 1], load.table.xyz[i + 2]));
+  return p;
+}
+
+TEST(CommittedTables, EverySizeIsBelowTheTableItReplaced) {
+  // tables/ as of commit 359ac55 (Fibonacci warm starts above N = 1024, no eq. 4 descent).
+  // N = 32 was already within 1e-7 of the best minimum found; matching it counts there.
+  const std::map<uint32_t, double> before = {{32, 6.684540e-2},  {64, 3.973047e-2},   {128, 2.357994e-2},
+                                             {256, 1.400907e-2}, {512, 8.324399e-3},  {1024, 4.948395e-3},
+                                             {2048, 2.940812e-3}, {4096, 1.748306e-3}};
+  Manifest m = read_manifest(kDir + "/manifest.json");
+  for (const auto& [n, e_before] : before) {
+    bool found = false;
+    for (const auto& e : m.tables) {
+      if (e.n != n) continue;
+      found = true;
+      double e_now = energy(points_of(e));
+      if (n == 32)
+        EXPECT_LT(e_now, e_before * (1 + 1e-7)) << "N=" << n;
+      else
+        EXPECT_LT(e_now, e_before) << "N=" << n;
+    }
+    EXPECT_TRUE(found) << "no table for N=" << n;
+  }
+}
+
+TEST(CommittedTables, EveryTableIsStructureFree) {
+  Manifest m = read_manifest(kDir + "/manifest.json");
+  ASSERT_FALSE(m.tables.empty());
+  for (const auto& e : m.tables) {
+    const auto& s = e.tuning.at("structure");
+    EXPECT_FALSE(s.at("structured").get<bool>()) << e.name << ": " << s.at("verdict");
+    EXPECT_EQ(e.tuning.at("start").get<std::string>().rfind("random:", 0), 0u) << e.name << ": not a random start";
+    // The spectral part, recomputed from the stored floats where it is judged.
+    Points p = points_of(e);
+    if (p.size() >= kMinRoughnessN && p.size() <= 2048)
+      EXPECT_LE(spectral_roughness(p), kMaxSpectralRoughness) << e.name;
+  }
+}
+
+TEST(CommittedTables, SmallTablesSitAtALocalMinimumOfEq4) {
+  // The check: a double-precision local optimiser, a few hundred iterations from the
+  // stored table, lowers it by at most 2e-6 (relative). Every size, with its timing, is in
+  // bench/local_minimum_check.sh; here the sizes that take well under a second.
+  Manifest m = read_manifest(kDir + "/manifest.json");
+  for (const auto& e : m.tables) {
+    if (e.n > 256) continue;
+    DescentResult r = descend_energy(points_of(e), {300, 0, 8});
+    EXPECT_LE((r.energy_before - r.energy_after) / r.energy_before, 2e-6) << e.name;
+  }
+}
+
+}  // namespace
+}  // namespace sbn
