@@ -59,7 +59,9 @@ double neighbour_memory(const Points& now, const Points& start, uint32_t k) {
   auto a = knn_pairs(now, k), b = knn_pairs(start, k);
   size_t kept = 0;
   for (const auto& e : a) kept += b.count(e);
-  return double(kept) / double(a.size());
+  const double chance = std::min(1.0, double(k) / double(now.size() - 1));
+  if (chance >= 1) return 1;  // every pair is a neighbour pair: nothing to measure
+  return (double(kept) / double(a.size()) - chance) / (1 - chance);
 }
 
 double antipodal_fraction(const Points& points) {

@@ -23,9 +23,9 @@ SpectrumBand roughness_band(size_t n);
 double spectral_roughness(const Points& points);
 double spectral_roughness(const std::vector<double>& spectrum, size_t n);
 
-// Fraction of the k-nearest-neighbour pairs of `now` that were also k-nearest-neighbour
-// pairs of `start` (same indices): how much of the start's neighbour pattern survived.
-// 1 for an unmoved set; a start relaxed into a different arrangement keeps little.
+// Share of the k-nearest-neighbour pairs of `now` that were also k-nearest-neighbour pairs
+// of `start` (same indices), above chance: (kept - c) / (1 - c) with c = k / (N - 1), the
+// share two unrelated sets have in common. 1 for an unmoved set, ~0 for unrelated ones.
 double neighbour_memory(const Points& now, const Points& start, uint32_t k = 6);
 
 // Fraction of points whose antipode is also in the set, to within 1% of the mean spacing
@@ -38,8 +38,8 @@ double antipodal_fraction(const Points& points);
 // exact symmetries have zeros in P(l) (there only the start's trace is judged).
 inline constexpr double kMaxSpectralRoughness = 0.55;
 inline constexpr size_t kMinRoughnessN = 512;
-// Sets relaxed from random starts keep 0.66-0.75 of their start's neighbour pairs, relaxed
-// Fibonacci lattices 0.87-0.92.
+// Sets relaxed from random starts keep 0.66-0.78 of their start's neighbour pairs above
+// chance, relaxed Fibonacci lattices 0.87 and more (docs/structure.md).
 inline constexpr double kMaxNeighbourMemory = 0.8;
 
 struct StructureReport {

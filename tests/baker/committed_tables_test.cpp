@@ -6,6 +6,7 @@
 
 #include "metrics/energy.h"
 #include "metrics/structure.h"
+#include "sets/basic_sets.h"
 #include "simulation/energy_descent.h"
 #include "tables/manifest.h"
 #include "tables/table_loader.h"
@@ -53,8 +54,11 @@ TEST(CommittedTables, EveryTableIsStructureFree) {
     const auto& s = e.tuning.at("structure");
     EXPECT_FALSE(s.at("structured").get<bool>()) << e.name << ": " << s.at("verdict");
     EXPECT_EQ(e.tuning.at("start").get<std::string>().rfind("random:", 0), 0u) << e.name << ": not a random start";
-    // The spectral part, recomputed from the stored floats where it is judged.
+    // Recomputed from the stored floats: the spectral part where it is judged, and the
+    // neighbour memory against the recorded random start.
     Points p = points_of(e);
+    uint64_t seed = std::stoull(e.tuning.at("start").get<std::string>().substr(7));
+    EXPECT_LE(neighbour_memory(p, random_points(e.n, seed)), kMaxNeighbourMemory) << e.name;
     if (p.size() >= kMinRoughnessN && p.size() <= 2048)
       EXPECT_LE(spectral_roughness(p), kMaxSpectralRoughness) << e.name;
   }

@@ -64,7 +64,7 @@ TEST(Structure, AntipodalFractionAndMemoryHaveTheirExtremes) {
   EXPECT_LT(antipodal_fraction(random_points(200, 9)), 0.05);
   Points pts = random_points(300, 4);
   EXPECT_DOUBLE_EQ(neighbour_memory(pts, pts), 1.0);
-  EXPECT_LT(neighbour_memory(pts, random_points(300, 5)), 0.1);  // unrelated sets
+  EXPECT_NEAR(neighbour_memory(pts, random_points(300, 5)), 0.0, 0.05);  // unrelated sets: chance only
   EXPECT_THROW(neighbour_memory(pts, random_points(299, 5)), std::invalid_argument);
 }
 
