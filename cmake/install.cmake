@@ -5,7 +5,7 @@
 #   lib/libsbn_table_loader.a
 #   lib/cmake/sbn/sbnConfig.cmake, sbnConfigVersion.cmake, sbnTargets.cmake
 #   lib/pkgconfig/sbn.pc
-# Tools (sbn-table, sbn-bake, sbn-gen, sbn-eval) go to bin/ when they are built; they are
+# Tools (sbn-table, sbn-bake, sbn-gen, sbn-eval, sbn-descend) go to bin/ when they are built; they are
 # not part of the exported package.
 include(CMakePackageConfigHelpers)
 set(SBN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/sbn)
@@ -46,5 +46,5 @@ configure_file(${CMAKE_CURRENT_LIST_DIR}/sbn.pc.in ${PROJECT_BINARY_DIR}/sbn.pc 
 install(FILES ${PROJECT_BINARY_DIR}/sbn.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
 if(SBN_BUILD_TOOLS)
-  install(TARGETS sbn-table sbn-bake sbn-gen sbn-eval RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS sbn-table sbn-bake sbn-gen sbn-eval sbn-descend RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
