@@ -28,3 +28,7 @@ rows.append(f"# load average before {sys.argv[4]}, after {sys.argv[5]}; device {
 open(sys.argv[6], "w").write("\n".join(rows) + "\n")
 print("\n".join(rows))
 PY
+# Same inputs, same device, same bytes: compare with the committed tables.
+for f in "$tmp"/t/sbn_*.bin; do
+  if cmp -s "$f" "tables/$(basename "$f")"; then echo "$(basename "$f"): identical to tables/"; else echo "$(basename "$f"): DIFFERS from tables/"; fi
+done

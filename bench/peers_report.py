@@ -76,13 +76,18 @@ with open(os.path.join(out_dir, "pcf.dat"), "w") as f:
             f.write(f"{0.5 * (e[k] + e[k + 1]):.6e} {g[k]:.6e}\n")
         f.write("\n\n")
 
-# Front hemisphere (z > 0) of 2048-point sets, orthographic.
-for m in ["hammersley", "fibonacci", "sbn"]:
-    with open(points_file(m, 2048)) as src, open(os.path.join(out_dir, f"points_{m}.dat"), "w") as dst:
-        for line in src:
-            x, y, z = map(float, line.split())
-            if z > 0:
-                dst.write(f"{x} {y}\n")
+# Front hemisphere (z > 0) of 2048- and 4096-point sets, orthographic, and a side view
+# (y > 0, looking along y), where a lattice's rows of latitude would show.
+for n in [2048, 4096]:
+    for m in ["hammersley", "fibonacci", "sbn"]:
+        with open(points_file(m, n)) as src, open(os.path.join(out_dir, f"points_{m}_{n}.dat"), "w") as dst, \
+                open(os.path.join(out_dir, f"side_{m}_{n}.dat"), "w") as side:
+            for line in src:
+                x, y, z = map(float, line.split())
+                if z > 0:
+                    dst.write(f"{x} {y}\n")
+                if y > 0:
+                    side.write(f"{x} {z}\n")
 
 names = {"sbn": "SBN (baked)", "fibonacci": "spherical Fibonacci", "hammersley": "Hammersley", "sobol": "Sobol",
          "lp": "LP (0,2)", "random": "random", "healpix": "HEALPix"}
@@ -104,15 +109,18 @@ plot for [i=0:2] "{out_dir}/spectrum.dat" index i using 1:2 with lines title col
 set output "{out_dir}/pcf.png"
 unset logscale; set xlabel "angle (rad)"; set ylabel "g"
 plot for [i=0:2] "{out_dir}/pcf.dat" index i using 1:2 with lines title columnheader(1)
-set terminal pngcairo size 1200,420 font ",11"
-set output "{out_dir}/points_2048.png"
+set terminal pngcairo size 1200,800 font ",11"
 unset key; unset grid; set size ratio -1; unset xlabel; unset ylabel; set xrange [-1:1]; set yrange [-1:1]
-set multiplot layout 1,3
-set title "Hammersley"; plot "{out_dir}/points_hammersley.dat" with dots lc rgb "black"
-set title "spherical Fibonacci"; plot "{out_dir}/points_fibonacci.dat" with dots lc rgb "black"
-set title "SBN (baked)"; plot "{out_dir}/points_sbn.dat" with dots lc rgb "black"
-unset multiplot
 """
+for n in [2048, 4096]:
+    gp += f"""set output "{out_dir}/points_{n}.png"
+set multiplot layout 2,3
+"""
+    for view, label in [("points", "from the pole (z > 0)"), ("side", "from the side (y > 0)")]:
+        for m, title in [("hammersley", "Hammersley"), ("fibonacci", "spherical Fibonacci"), ("sbn", "SBN (baked)")]:
+            gp += f"""set title "{title}, N = {n}, {label}"; plot "{out_dir}/{view}_{m}_{n}.dat" with dots lc rgb "black"
+"""
+    gp += "unset multiplot\n"
 # gnuplot reads the titles from the "# name" comment lines only with columnheader on a data
 # line, so write the titles as the first data line instead.
 for name in ["energy.dat", "spectrum.dat", "pcf.dat"]:
@@ -147,6 +155,15 @@ for m in ["sbn"] + PEERS:
                      f"{r['covering_scaled']:.3f} | {r['mesh_ratio']:.3f} | {r['cap_discrepancy']:.3e} | "
                      f"{r['integration']['polynomial']['rms']:.3e} | {r['integration']['cap_step']['rms']:.3e} |")
 metrics_table = "\n".join(lines)
+lines = ["| N | " + " | ".join(names[m] for m in ["sbn"] + PEERS) + " |", "|---|" + "---|" * (len(PEERS) + 1)]
+for n in SIZES:
+    cells = []
+    for m in ["sbn"] + PEERS:
+        st = by[(m, n)]["structure"]
+        flag = "**flagged**" if st["structured"] else ("not judged" if not st["roughness_judged"] else "pass")
+        cells.append(f"{st['spectral_roughness']:.3f} {flag}")
+    lines.append(f"| {n} | " + " | ".join(cells) + " |")
+structure_table = "\n".join(lines)
 doc = f"""# Peer point sets and the baked tables, compared
 
 Made by `python3 bench/peers_report.py build` (sbn-gen for the peers with seed 1, the
@@ -175,6 +192,15 @@ integration errors are rms over 32 random rotations (see `src/metrics/`).
 
 {metrics_table}
 
+## Structure: spectral roughness (docs/structure.md)
+
+Median |second difference of ln P(l)| over l = [0.5, 1.4] x 1.9 sqrt(N); above 0.55 a set is
+flagged as carrying global order. It is judged from N = 512 on (below, the band is too
+short: random points reach 0.8); the baked tables are also checked against their random
+start (neighbour memory, in the manifest).
+
+{structure_table}
+
 ## Blue noise: spectrum and pair correlation at N = 2048
 
 P(l) = (1/N) sum_ij P_l(x_i . x_j): SBN and spherical Fibonacci both show the low-l hole of
@@ -185,15 +211,16 @@ blue noise; random points are flat at 1. The pair-correlation function g of SBN 
 
 ![pair correlation](peers/pcf.png)
 
-## The point sets (front hemisphere, orthographic), like the paper's Figure 6
+## The point sets (orthographic), like the paper's Figure 6
 
 ![2048 points](peers/points_2048.png)
 
-Note what the picture shows: the baked 2048-point set started from spherical Fibonacci
-(above N = 1024 the tuner tries only that warm start, to keep the bake short;
-docs/baking.md), and it keeps much of Fibonacci's spiral order while lowering the energy.
-It is not the structure-free set of the paper's Figure 6c, which started at random. A
-random start is `sbn-gen --method sbn --n 2048 --init random`.
+![4096 points](peers/points_4096.png)
+
+Every baked table starts from seeded random points (docs/baking.md). What the pictures show
+in SBN is the local hexagonal order every equilibrium of a repulsive energy has, in
+domains of different orientation with defect lines between them; Hammersley's and
+Fibonacci's constructions show their axis (rows of latitude, spirals at the pole).
 """
 with open(os.path.join(root, "docs", "peers.md"), "w") as f:
     f.write(doc)
