@@ -3,7 +3,12 @@
 # law's kink at the antipode put it into some earlier tables? (docs/structure.md)
 #  1. sbn-gen's default pipeline (dynamics, then the eq. 4 descent) from 12 random seeds at
 #     N = 32, 64, 512: energy and antipodal fraction of each result.
-#  2. The centrally symmetric tables of commit 359ac55 (N = 32, 512), descended on eq. 4
+#  2. The eq. 4 descent alone (no dynamics, so no kink) from raw random starts at N = 32.
+#  3. Centrally symmetric random starts (N/2 random points and their antipodes) through the
+#     default pipeline, N = 64..1024.
+#  4. The paper's dynamics from spherical Fibonacci at N = 512 (qs 15.42): the antipodal
+#     fraction after 200 and 1000 iterations.
+#  5. The centrally symmetric tables of commit 359ac55 (N = 32, 512), descended on eq. 4
 #     as they are and after a 1e-3 rad random perturbation, which breaks the symmetry.
 # usage: bash bench/central_symmetry.sh [BUILD_DIR]   (prints CSV lines)
 set -euo pipefail
@@ -21,6 +26,29 @@ for n in 32 64 512; do
     "$build/src/sbn-gen" --n $n --seed $seed --out "$tmp/p.txt" > /dev/null
     report "default-run-seed-$seed" "$tmp/p.txt"
   done
+done
+for seed in 1 2 3 4 5 6; do
+  "$build/src/sbn-gen" --method random --n 32 --seed $seed --out "$tmp/r.txt" > /dev/null
+  "$build/src/sbn-descend" "$tmp/r.txt" --iterations 3000 --out "$tmp/p.txt" > /dev/null
+  report "descent-only-seed-$seed" "$tmp/p.txt"
+done
+for n in 64 128 256 512 1024; do
+  for seed in 1 2; do
+    "$build/src/sbn-gen" --method random --n $((n / 2)) --seed $seed --out "$tmp/h.txt" > /dev/null
+    python3 - "$tmp/h.txt" "$tmp/s.txt" <<'PY'
+import sys
+rows = [line.split() for line in open(sys.argv[1])]
+out = [" ".join(r) for r in rows] + [" ".join("%.9g" % -float(c) for c in r) for r in rows]
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
+    "$build/src/sbn-gen" --n $n --init "$tmp/s.txt" --out "$tmp/p.txt" > /dev/null
+    report "symmetric-start-seed-$seed" "$tmp/p.txt"
+  done
+done
+for it in 200 1000; do
+  "$build/src/sbn-gen" --n 512 --init fibonacci --qs 15.42 --iterations $it --plateau 0 --descent-iterations 0 \
+    --out "$tmp/p.txt" > /dev/null
+  report "fibonacci-start-dynamics-$it" "$tmp/p.txt"
 done
 for n in 0032 0512; do
   git show 359ac55:tables/sbn_$n.bin > "$tmp/t.bin"

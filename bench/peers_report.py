@@ -196,7 +196,7 @@ integration errors are rms over 32 random rotations (see `src/metrics/`).
 
 Median |second difference of ln P(l)| over l = [0.5, 1.4] x 1.9 sqrt(N); above 0.55 a set is
 flagged as carrying global order. It is judged from N = 512 on (below, the band is too
-short: random points reach 0.8); the baked tables are also checked against their random
+short: random points reach 0.7); the baked tables are also checked against their random
 start (neighbour memory, in the manifest).
 
 {structure_table}

@@ -2,7 +2,7 @@
 """Markdown table of a baked table set: N, qs, energy, spherical Fibonacci, the paper's
 Table 1, ratio to the conjectured optimum 0.8936 N^(-3/4). Reads manifest.json only.
 
-usage: python3 bench/tables_report.py [tables/manifest.json]
+usage: python3 bench/tables_report.py [tables/manifest.json] [docs/local-minimum.csv]
 """
 import json
 import sys
@@ -12,19 +12,37 @@ PAPER = {64: (3.976e-2, 120), 128: (2.366e-2, 115), 256: (1.407e-2, 105),
          512: (0.837e-2, 115), 1024: (0.497e-2, 180), 2048: (0.296e-2, 170)}
 
 
+def polished(path):
+    """N -> energy after the local-minimum check's extra descent (bench/local_minimum_check.sh)."""
+    try:
+        with open(path) as f:
+            rows = [line.strip().split(",") for line in f][1:]
+        return {int(r[0]): float(r[2]) for r in rows if r and r[0].isdigit()}
+    except OSError:
+        return {}
+
+
 def main():
     path = sys.argv[1] if len(sys.argv) > 1 else "tables/manifest.json"
     with open(path) as f:
         manifest = json.load(f)
-    print("| N | qs | energy | spherical Fibonacci | paper's SBN (qs) | ratio to optimum | start | iterations | seconds |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    pol = polished(sys.argv[2] if len(sys.argv) > 2 else "docs/local-minimum.csv")
+    print("| N | qs | energy | spherical Fibonacci | paper's SBN (qs) | ratio to optimum | ratio to polished | "
+          "start | dynamics iterations | descent iterations | structure (roughness, memory) | seconds |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for t in sorted(manifest["tables"], key=lambda t: t["n"]):
         n, tuning = t["n"], t.get("tuning", {})
         paper = PAPER.get(n)
         paper_cell = f"{paper[0]:.4g} ({paper[1]})" if paper else "-"
-        print(f"| {n} | {t['qs']:.4g} | {t['energy']:.6e} | {tuning.get('fibonacci_energy', float('nan')):.6e} | "
-              f"{paper_cell} | {t['energy_ratio_to_optimum']:.5f} | {tuning.get('start', '?')} | "
-              f"{tuning.get('iterations', '?')} | {tuning.get('seconds', '?')} |")
+        stages = tuning.get("stages", [{}, {}])
+        st = tuning.get("structure", {})
+        judged = "" if st.get("roughness_judged") else " (not judged)"
+        ratio = f"{t['energy'] / pol[n]:.9f}" if n in pol else "-"
+        print(f"| {n} | {t['qs']:.4g} | {t['energy']:.7e} | {tuning.get('fibonacci_energy', float('nan')):.6e} | "
+              f"{paper_cell} | {t['energy_ratio_to_optimum']:.5f} | {ratio} | {tuning.get('start', '?')} | "
+              f"{stages[0].get('iterations', '?')} | {stages[1].get('iterations', '?')} | "
+              f"{st.get('spectral_roughness', float('nan')):.3f}{judged}, {st.get('neighbour_memory', float('nan')):.3f}: "
+              f"{st.get('verdict', '?')} | {tuning.get('seconds', '?')} |")
 
 
 if __name__ == "__main__":
