@@ -39,4 +39,4 @@ target_link_libraries(sbn-gen PRIVATE sbn_cli sbn_simulation sbn_descent sbn_met
 
 
 add_executable(sbn-descend cli/sbn_descend.cpp)
-target_link_libraries(sbn-descend PRIVATE sbn_args sbn_descent sbn_sets)
+target_link_libraries(sbn-descend PRIVATE sbn_args sbn_descent sbn_sets sbn_util)

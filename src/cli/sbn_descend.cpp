@@ -5,6 +5,7 @@
 
 #include "cli/args.h"
 #include "sets/point_file.h"
+#include "util/atomic_file.h"
 #include "simulation/energy_descent.h"
 
 namespace {
@@ -22,10 +23,11 @@ const char* kHelp =
     "                  (default 1e-10; 0 runs all K unless the line search gives out)\n"
     "  --check REL     exit code 1 if the energy fell by more than REL (relative): FILE was\n"
     "                  not at a local minimum of eq. 4 to that tolerance\n"
-    "  --out OUT       write the descended points (9 significant digits)\n";
+    "  --out OUT       write the descended points (9 significant digits)\n"
+    "  --trace CSV     write 'iteration,energy,seconds' after every iteration\n";
 
 int run(int argc, char** argv) {
-  sbn::Args args(argc, argv, {"iterations", "stall", "check", "out"}, {"help"});
+  sbn::Args args(argc, argv, {"iterations", "stall", "check", "out", "trace"}, {"help"});
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -37,7 +39,17 @@ int run(int argc, char** argv) {
   double check = args.number("check", -1, 0, 1);
   sbn::Points pts = sbn::read_point_file(args.positional()[0]);
   if (pts.size() < 2) throw sbn::UsageError(args.positional()[0] + ": needs at least 2 points");
+  std::string trace;
+  if (args.has("trace")) {
+    trace = "iteration,energy,seconds\n";
+    s.on_iteration = [&](uint32_t k, double e, double sec) {
+      char line[96];
+      std::snprintf(line, sizeof line, "%u,%.12e,%.4f\n", k, e, sec);
+      trace += line;
+    };
+  }
   sbn::DescentResult r = sbn::descend_energy(pts, s);
+  if (args.has("trace")) sbn::write_file_atomically(args.get("trace", ""), trace);
   if (args.has("out")) sbn::write_point_file(args.get("out", ""), r.points);
   double drop = (r.energy_before - r.energy_after) / r.energy_before;
   std::printf("N=%zu energy_before=%.9e energy_after=%.9e relative_drop=%.3e iterations=%u evaluations=%u "

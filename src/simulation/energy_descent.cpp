@@ -154,15 +154,23 @@ DescentResult descend_energy(const Points& start, const DescentSettings& s) {
   param.past = 10;
   param.delta = std::max(1e-16, 2.0 * s.energy_stall * e0 * e0 / (2.0 / 3.0 + e0 * e0));
   param.max_iterations = int(s.max_iterations);
-  struct Count { uint32_t evaluations = 0, iterations = 0; Problem* pr; } count{0, 0, &pr};
+  struct Count {
+    uint32_t evaluations = 0, iterations = 0;
+    Problem* pr;
+    const DescentSettings* settings;
+    std::chrono::steady_clock::time_point t0;
+  } count{0, 0, &pr, &s, t0};
   auto eval = [](void* inst, const lbfgsfloatval_t* x, lbfgsfloatval_t* g, const int m, const lbfgsfloatval_t step) {
     auto* c = static_cast<Count*>(inst);
     ++c->evaluations;
     return evaluate(c->pr, x, g, m, step);
   };
-  auto progress = [](void* inst, const lbfgsfloatval_t*, const lbfgsfloatval_t*, const lbfgsfloatval_t,
+  auto progress = [](void* inst, const lbfgsfloatval_t*, const lbfgsfloatval_t*, const lbfgsfloatval_t fx,
                      const lbfgsfloatval_t, const lbfgsfloatval_t, const lbfgsfloatval_t, int, int k, int) {
-    static_cast<Count*>(inst)->iterations = uint32_t(k);
+    auto* c = static_cast<Count*>(inst);
+    c->iterations = uint32_t(k);
+    // f = 2 - sum / N^2 and E^2 = 4/3 - sum / N^2.
+    if (c->settings->on_iteration) c->settings->on_iteration(uint32_t(k), std::sqrt(std::max(0.0, fx - 2.0 / 3.0)), since(c->t0));
     return 0;
   };
   lbfgsfloatval_t f = 0;

@@ -5,6 +5,7 @@
 // minimum of E_N. L-BFGS (liblbfgs) on free 3-vectors y_i with x_i = y_i / |y_i|, so no
 // constraint handling is needed. docs/baking.md has the stop rule and measurements.
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include "sets/point_set.h"
@@ -17,6 +18,8 @@ struct DescentSettings {
   // meets double-precision rounding of the pair sum, and the line search ends the run.
   double energy_stall = 1e-10;
   uint32_t memory = 30;  // L-BFGS correction pairs: more converges faster on the soft modes
+  // Called after every iteration with (iteration, E_N, seconds since the start), if set.
+  std::function<void(uint32_t, double, double)> on_iteration;
 };
 
 struct DescentResult {
