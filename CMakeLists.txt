@@ -5,7 +5,7 @@ project(sbn VERSION 0.1.0 LANGUAGES CXX)
 # the tables (sbn::tables) and the loader (sbn::table_loader), which need nothing beyond
 # a C++17 compiler. Everything else is on when sbn is the top-level project.
 include(CMakeDependentOption)
-option(SBN_BUILD_TOOLS "sbn-gen, sbn-bake, sbn-table, sbn-eval (Vulkan, glslang, glm, OpenMP, OpenSSL, nlohmann-json)"
+option(SBN_BUILD_TOOLS "sbn-gen, sbn-bake, sbn-table, sbn-eval, sbn-descend (Vulkan, glslang, glm, OpenMP, OpenSSL, nlohmann-json, liblbfgs)"
        ${PROJECT_IS_TOP_LEVEL})
 # These build on the tools; with SBN_BUILD_TOOLS=OFF they are off too.
 cmake_dependent_option(SBN_BUILD_RENDER "sbn-render and its tools (also tinygltf, OpenEXR, stb)"

@@ -38,7 +38,7 @@ add_executable(sbn-gen cli/sbn_gen.cpp)
 target_link_libraries(sbn-gen PRIVATE sbn_cli sbn_simulation sbn_descent sbn_metrics sbn_peers)
 
 add_executable(sbn-descend cli/sbn_descend.cpp)
-target_link_libraries(sbn-descend PRIVATE sbn_args sbn_descent sbn_sets)
+target_link_libraries(sbn-descend PRIVATE sbn_args sbn_descent sbn_sets sbn_util)
 
 if(SBN_BUILD_RENDER)
   include(${CMAKE_CURRENT_SOURCE_DIR}/render/render.cmake)
