@@ -33,7 +33,7 @@ const char* kHelp =
     "  --sizes SPEC         N, A..B (doubling: 32..4096), A..B:S (step S), comma lists;\n"
     "                       each size 2..65536\n"
     "  --out DIR            output directory (default tables)\n"
-    "  --law L              inverse-square (default), cosine, cosine-all\n"
+    "  --law L              inverse-square (default), cosine, cosine-all, chord (eq. 4's gradient)\n"
     "  --iterations K       dynamics iteration limit per candidate (default 2000)\n"
     "  --candidates C       qs candidates on the first start (default 2)\n"
     "  --descent-iterations K  L-BFGS iteration limit of the eq. 4 descent (default 3000)\n"

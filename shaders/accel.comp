@@ -4,7 +4,8 @@
 #extension GL_GOOGLE_include_directive : require
 #include "sim_common.glsl"
 
-layout(constant_id = 1) const uint LAW = 0u;      // 0 inverse square, 1 cosine (hemisphere), 2 cosine (all)
+// 0 inverse square, 1 cosine (hemisphere), 2 cosine (all), 3 chord (the gradient of eq. 4)
+layout(constant_id = 1) const uint LAW = 0u;
 layout(constant_id = 2) const uint TARGETS = 4u;  // particles per invocation: they share each x_j load
 // 0: 32-term blocks, Kahan outer sum (the default); 1: one running sum over j; 2: blocks,
 // plain outer sum. 1 and 2 exist only to measure what 0 buys (docs/numerics.md).
@@ -35,7 +36,7 @@ float angle_between(float s, float c) {
 // Weight over |x_j x x_i| for one pair; 0 where the cross product (almost) vanishes (self,
 // coincident, antipodal: no defined axis). One sqrt and (inverse square) two divisions:
 // on lavapipe inversesqrt is itself a sqrt and a division.
-float weight_over_sin(float s2, float cosv) {
+float weight_over_sin(float s2, float cosv, float chord2) {
   float s = sqrt(s2);
   float w_over_s;
   if (LAW == 0u) {
@@ -47,6 +48,10 @@ float weight_over_sin(float s2, float cosv) {
     w_over_s = 1.0 / (theta * theta * s_far);
   } else if (LAW == 1u) {
     w_over_s = max(cosv, 0.0) / s;
+  } else if (LAW == 3u) {
+    // eq. 4's pair term |x_i - x_j| pushes x_i along (x_i - x_j) / |x_i - x_j|, whose axis is
+    // c / |x_j - x_i|. The chord comes from the exact difference, not from 2 - 2 cos.
+    w_over_s = inversesqrt(chord2);
   } else {
     w_over_s = cosv / s;
   }
@@ -78,8 +83,9 @@ void main() {
       for (uint t = 0u; t < TARGETS; ++t) {
         // (x_j - x_i) x x_i equals x_j x x_i, but the difference is exact for close pairs,
         // so the cross product keeps full relative precision where it is smallest.
-        vec3 c = cross(xj - xi[t], xi[t]);
-        part[t] += c * weight_over_sin(dot(c, c), dot(xi[t], xj));
+        vec3 dv = xj - xi[t];
+        vec3 c = cross(dv, xi[t]);
+        part[t] += c * weight_over_sin(dot(c, c), dot(xi[t], xj), LAW == 3u ? dot(dv, dv) : 1.0);
       }
     }
     // Kahan: the outer sum over blocks keeps float32 accuracy at large N.

@@ -26,7 +26,7 @@ const char* kHelp =
     "  --method M           sbn (particle simulation, default), or a peer set: fibonacci,\n"
     "                       random, hammersley, sobol, lp, healpix (N = 12 k^2)\n"
     "  --n N                number of points, 2..1048576\n"
-    "  --law L              inverse-square (default), cosine, cosine-all\n"
+    "  --law L              inverse-square (default), cosine, cosine-all, chord (eq. 4's gradient)\n"
     "  --qs Q               charge (default: depends on N and the law, see docs/simulation.md)\n"
     "  --dt T               time step (default 1e-3)\n"
     "  --max-step D         max angular displacement per iteration, rad (default 1.6e-3)\n"

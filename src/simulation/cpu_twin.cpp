@@ -29,6 +29,7 @@ std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs, d
           break;
         }
         case Law::Cosine: w = std::max(cosv, 0.0); break;
+        case Law::Chord: w = 1.0, sd = glm::length(x[j] - x[i]); break;
         default: w = cosv; break;
       }
       sum += c * (w / sd);

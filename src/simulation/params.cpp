@@ -15,12 +15,13 @@ std::string_view law_name(Law law) {
     case Law::InverseSquare: return "inverse-square";
     case Law::Cosine: return "cosine";
     case Law::CosineAll: return "cosine-all";
+    case Law::Chord: return "chord";
   }
   return "?";
 }
 
 Law parse_law(std::string_view text) {
-  for (Law l : {Law::InverseSquare, Law::Cosine, Law::CosineAll})
+  for (Law l : {Law::InverseSquare, Law::Cosine, Law::CosineAll, Law::Chord})
     if (text == law_name(l)) return l;
   throw std::invalid_argument("unknown law '" + std::string(text) +
                               "' (expected inverse-square, cosine or cosine-all)");
