@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <unistd.h>
+#include <memory>
 
 #include "cli/args.h"
 #include "cli/device_options.h"
@@ -14,6 +14,8 @@
 #include "tables/manifest.h"
 #include "tables/sha256.h"
 #include "tuner.h"
+#include "util/directory_lock.h"
+#include "util/directory_swap.h"
 
 namespace {
 
@@ -56,6 +58,11 @@ int bake(int argc, char** argv) {
     throw UsageError(std::string("--sizes: ") + e.what());
   }
   std::string out = args.get("out", "tables");
+  // The name goes into every header's regenerating command: check it before any work.
+  if (out.empty()) throw UsageError("--out: empty directory name");
+  for (char c : out)
+    if (c < 0x20 || c > 0x7e) throw UsageError("--out: the directory name must be printable ASCII");
+  if (out.back() == '\\') throw UsageError("--out: the directory name must not end in '\\'");
   TuneSettings settings;
   settings.law = parse_law(args.get("law", "inverse-square"));
   settings.max_iterations = uint32_t(args.integer("iterations", settings.max_iterations, 1, 1000000));
@@ -80,13 +87,28 @@ int bake(int argc, char** argv) {
 
   DeviceSession session = open_device(args);
   const Device& device = *session.device;
-  // Fail on an unwritable directory before spending any time.
+  // The output directory: created, locked for the whole run (a second bake waits), and
+  // checked before any time is spent. All I/O goes through the absolute path, since each
+  // write swaps in a new directory (util/directory_swap.h).
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
-  if (ec || access(out.c_str(), W_OK) != 0) throw UsageError("cannot write to directory '" + out + "'");
-  // Temporary files of a bake that was killed mid-write.
-  for (const auto& f : std::filesystem::directory_iterator(out))
-    if (f.path().filename().string().find(".tmp.") != std::string::npos) std::filesystem::remove(f.path());
+  if (ec) throw UsageError("cannot write to directory '" + out + "'");
+  const std::string dir = std::filesystem::absolute(out).string();
+  std::unique_ptr<DirectoryLock> lock;
+  try {
+    lock = std::make_unique<DirectoryLock>(dir, DirectoryLock::Wait::Fail);
+  } catch (const DirectoryBusy& e) {
+    std::fprintf(stderr, "sbn-bake: --out %s is in use by another bake%s; waiting for it to finish\n", out.c_str(),
+                 e.holder_pid > 0 ? (" (pid " + std::to_string(e.holder_pid) + ")").c_str() : "");
+    lock = std::make_unique<DirectoryLock>(dir, DirectoryLock::Wait::Block);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--out: ") + e.what());
+  }
+  try {
+    check_directory_replaceable(dir);
+  } catch (const std::runtime_error& e) {
+    throw UsageError(std::string("--out: ") + e.what());
+  }
   nlohmann::json settings_json = {{"law", law_name(settings.law)},
                                   {"max_iterations", settings.max_iterations},
                                   {"tolerance", settings.tolerance},
@@ -100,26 +122,44 @@ int bake(int argc, char** argv) {
                                   {"device", device.name()},
                                   {"tool_version", kVersion}};
 
-  // Every table the directory holds now and still verifies: kept unless re-baked below.
+  // Every table the directory holds now: kept unless re-baked below. A damaged one is
+  // reported and re-baked if its size was asked for; otherwise the bake stops, since
+  // rewriting the manifest without it would drop it silently.
   std::map<uint32_t, BakedTable> tables;
   std::map<uint32_t, bool> current;
-  std::string manifest_path = out + "/" + kManifestName;
+  const std::set<uint32_t> wanted(sizes.begin(), sizes.end());
+  std::string manifest_path = dir + "/" + kManifestName;
   if (std::filesystem::exists(manifest_path)) {
+    Manifest m;
     try {
-      Manifest m = read_manifest(manifest_path);
-      for (const auto& e : m.tables) {
-        TableLoad load = load_table(out + "/" + e.bin);
-        if (!load.ok() || sha256_hex(read_file_bytes(out + "/" + e.bin)) != e.bin_sha256) continue;
-        BakedTable b;
-        b.table = Table{e.n, e.qs, e.energy, e.law, load.table.encoding, load.table.xyz, e.name};
-        b.tuning = e.tuning;
-        b.command = e.command;
-        tables[e.n] = b;
-        current[e.n] = e.tuning.value("settings", nlohmann::json()) == settings_json;
-      }
+      m = read_manifest(manifest_path);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "sbn-bake: ignoring unreadable %s (%s)\n", manifest_path.c_str(), e.what());
+      throw UsageError(std::string(e.what()) +
+                       "; its tables cannot be carried over, so nothing is baked (fix or move the manifest away)");
     }
+    std::string unwanted;
+    for (const auto& e : m.tables) {
+      std::vector<std::string> problems = verify_table_entry(dir, e);
+      if (!problems.empty()) {
+        std::fprintf(stderr, "sbn-bake: N=%u (%s) is DAMAGED: %s%s\n", e.n, e.name.c_str(), problems[0].c_str(),
+                     problems.size() > 1 ? (" (+" + std::to_string(problems.size() - 1) + " more)").c_str() : "");
+        if (wanted.count(e.n))
+          std::fprintf(stderr, "sbn-bake: N=%u will be re-baked\n", e.n);
+        else
+          unwanted += (unwanted.empty() ? "" : ", ") + std::to_string(e.n);
+        continue;
+      }
+      TableLoad load = load_table(dir + "/" + e.bin);
+      BakedTable b;
+      b.table = Table{e.n, e.qs, e.energy, e.law, load.table.encoding, load.table.xyz, e.name};
+      b.tuning = e.tuning;
+      b.command = e.command;
+      tables[e.n] = b;
+      current[e.n] = e.tuning.value("settings", nlohmann::json()) == settings_json;
+    }
+    if (!unwanted.empty())
+      throw UsageError("damaged table(s) N=" + unwanted + " in " + out + " are not in --sizes; add them to --sizes " +
+                       "to re-bake them (nothing was changed)");
   }
 
   BakeOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion};
@@ -183,7 +223,7 @@ int bake(int argc, char** argv) {
     // Written after every size: an interrupted bake keeps what it finished.
     std::vector<BakedTable> all;
     for (const auto& [k, v] : tables) all.push_back(v);
-    write_table_set(out, all, opts);
+    write_table_set(dir, all, opts);
   }
   double total = std::chrono::duration<double>(Clock::now() - t0).count();
   std::fprintf(stderr, "sbn-bake: %zu size(s) in %.1fs, %d failed, tables in %s\n", sizes.size(), total, failures,
@@ -192,7 +232,7 @@ int bake(int argc, char** argv) {
   // Re-write once so the index header and manifest exist even if every size was current.
   std::vector<BakedTable> all;
   for (const auto& [k, v] : tables) all.push_back(v);
-  write_table_set(out, all, opts);
+  write_table_set(dir, all, opts);
   return failures ? 1 : 0;
 }
 

@@ -4,12 +4,22 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 
 namespace sbn {
 
+int finish_stdout(const char* tool, int rc) {
+  // Buffered output to a full disk or a closed pipe fails here, not at printf.
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::fprintf(stderr, "%s: cannot write to standard output: %s\n", tool, std::strerror(errno));
+    return rc ? rc : 2;
+  }
+  return rc;
+}
+
 int run_cli(const char* tool, int (*body)(int, char**), int argc, char** argv) {
   try {
-    return body(argc, argv);
+    return finish_stdout(tool, body(argc, argv));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", tool, e.what());
     return 2;

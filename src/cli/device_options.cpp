@@ -49,7 +49,7 @@ int run_tool(const char* tool, int (*body)(int, char**), int argc, char** argv) 
       std::fprintf(stderr, "%s: %d Vulkan validation error(s)\n", tool, errors);
       return 1;
     }
-    return rc;
+    return finish_stdout(tool, rc);
   } catch (const UsageError& e) {
     std::fprintf(stderr, "%s: %s\n", tool, e.what());
     return 2;

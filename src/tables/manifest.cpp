@@ -1,6 +1,13 @@
 #include "tables/manifest.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -10,7 +17,8 @@
 #include "tables/sha256.h"
 #include "tables/table_bin.h"
 #include "tables/table_header.h"
-#include "util/atomic_file.h"
+#include "util/directory_lock.h"
+#include "util/directory_swap.h"
 
 namespace sbn {
 
@@ -80,20 +88,77 @@ std::map<std::string, std::string> render_table_set(std::vector<BakedTable> tabl
 
 void write_table_set(const std::string& dir, std::vector<BakedTable> tables, const BakeOptions& options) {
   std::map<std::string, std::string> files = render_table_set(std::move(tables), options);
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path root(dir);
-  for (const auto& [name, bytes] : files)
-    if (name != kManifestName) write_file_atomically((root / name).string(), bytes);
-  write_file_atomically((root / kManifestName).string(), files.at(kManifestName));
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error("cannot create directory '" + dir + "': " + ec.message());
+  DirectoryLock lock(dir);  // re-entrant: sbn-bake already holds it for the whole run
+  replace_directory_files(dir, files);
 }
 
 namespace {
 
+// Largest file verify reads: a .bin of kTableMaxN float32 points, and for the text files
+// (a header of 2^20 points is ~48 MB) 64 MiB. Anything bigger is refused unread.
+constexpr size_t kMaxBinBytes = kTableHeaderBytes + size_t(kTableMaxN) * 12;
+constexpr size_t kMaxTextBytes = size_t(64) << 20;
+
+// Reads name inside the open directory dirfd: a regular file (a FIFO, device or directory
+// is refused without blocking) of at most cap bytes. Throws std::runtime_error saying why.
+std::string read_listed_file(int dirfd, const std::string& name, size_t cap) {
+  int fd = ::openat(dirfd, name.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) throw std::runtime_error("missing or unreadable");
+  struct stat st;
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    throw std::runtime_error("not a regular file");
+  }
+  if (uint64_t(st.st_size) > cap) {
+    ::close(fd);
+    throw std::runtime_error("larger than any table file (" + std::to_string(st.st_size) + " bytes, limit " +
+                             std::to_string(cap) + ")");
+  }
+  std::string bytes;
+  char buf[1 << 16];
+  for (;;) {
+    ssize_t got = ::read(fd, buf, sizeof buf);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) {
+      ::close(fd);
+      throw std::runtime_error(std::string("read failed: ") + std::strerror(errno));
+    }
+    if (got == 0) break;
+    bytes.append(buf, size_t(got));
+    if (bytes.size() > cap) {  // it grew while we read
+      ::close(fd);
+      throw std::runtime_error("larger than any table file");
+    }
+  }
+  ::close(fd);
+  return bytes;
+}
+
+// The directory a manifest sits in, opened once: every listed file is then read from the
+// same directory even if a bake swaps in a new set meanwhile.
+int open_directory_of(const std::string& manifest_path) {
+  std::string dir = std::filesystem::path(manifest_path).parent_path().string();
+  int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw std::runtime_error("cannot open directory of " + manifest_path + ": " + std::strerror(errno));
+  return fd;
+}
+
+struct Fd {
+  int fd;
+  ~Fd() { ::close(fd); }
+};
+
 std::string plain_file_name(const json& ref, const std::string& where) {
-  std::string f = ref.at("file").get<std::string>();
-  if (f.empty() || f == "." || f == ".." || f.find_first_of("/\\") != std::string::npos)
-    throw std::runtime_error(where + ": file '" + f + "' is not a plain file name");
-  return f;
+  if (!ref.is_object()) throw std::runtime_error(where + ": file reference must be an object");
+  const json& f = ref.at("file");
+  if (!f.is_string()) throw std::runtime_error(where + ": file must be a string");
+  std::string s = f.get<std::string>();
+  if (s.empty() || s == "." || s == ".." || s.find_first_of("/\\") != std::string::npos)
+    throw std::runtime_error(where + ": file '" + s + "' is not a plain file name");
+  return s;
 }
 
 uint64_t parse_hex64(const std::string& s, const std::string& where) {
@@ -103,39 +168,80 @@ uint64_t parse_hex64(const std::string& s, const std::string& where) {
   return v;
 }
 
-}  // namespace
-
-namespace {
+// Typed fields: a wrong JSON type, a fraction, an out-of-range or non-finite number is an
+// error, never a silent conversion (n = 4294967328 must not read as 32).
+const json& member(const json& obj, const char* key, const std::string& where) {
+  if (!obj.is_object()) throw std::runtime_error(where + " must be an object");
+  auto it = obj.find(key);
+  if (it == obj.end()) throw std::runtime_error(where + ": missing '" + key + "'");
+  return *it;
+}
+std::string text(const json& obj, const char* key, const std::string& where) {
+  const json& v = member(obj, key, where);
+  if (!v.is_string()) throw std::runtime_error(where + ": '" + key + "' must be a string");
+  return v.get<std::string>();
+}
+double number(const json& obj, const char* key, const std::string& where) {
+  const json& v = member(obj, key, where);
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    throw std::runtime_error(where + ": '" + key + "' must be a finite number");
+  return v.get<double>();
+}
+uint64_t whole(const json& obj, const char* key, const std::string& where, uint64_t min, uint64_t max) {
+  const json& v = member(obj, key, where);
+  bool ok = v.is_number_unsigned() || (v.is_number_integer() && v.get<int64_t>() >= 0);
+  uint64_t u = ok ? v.get<uint64_t>() : 0;
+  if (!ok || u < min || u > max)
+    throw std::runtime_error(where + ": '" + key + "' must be a whole number in " + std::to_string(min) + ".." +
+                             std::to_string(max) + ", got " + v.dump());
+  return u;
+}
 
 // Throws std::runtime_error without the path (callers add it where needed).
-Manifest parse_manifest(const std::string& text) {
+Manifest parse_manifest(const std::string& bytes) {
   Manifest m;
   try {
-    json j = json::parse(text);
-    if (j.at("format").get<std::string>() != "sbn-table-manifest") throw std::runtime_error("not an sbn table manifest");
-    if (j.at("format_version").get<int>() != 1)
-      throw std::runtime_error("unsupported format_version " + j.at("format_version").dump());
-    m.command = j.at("command").get<std::string>();
-    m.tool_version = j.at("tool_version").get<std::string>();
-    m.index_header = plain_file_name(j.at("index_header"), "index_header");
-    m.index_sha256 = j.at("index_header").at("sha256").get<std::string>();
-    for (const json& e : j.at("tables")) {
+    // A repeated key would silently keep the last value: refuse it.
+    std::vector<std::set<std::string>> keys;
+    auto no_duplicates = [&](int, json::parse_event_t event, json& parsed) {
+      if (event == json::parse_event_t::object_start) keys.emplace_back();
+      if (event == json::parse_event_t::object_end) keys.pop_back();
+      if (event == json::parse_event_t::key && !keys.back().insert(parsed.get<std::string>()).second)
+        throw std::runtime_error("key '" + parsed.get<std::string>() + "' appears twice");
+      return true;
+    };
+    json j = json::parse(bytes, no_duplicates);
+    if (!j.is_object() || text(j, "format", "manifest") != "sbn-table-manifest")
+      throw std::runtime_error("not an sbn table manifest");
+    const json& version = member(j, "format_version", "manifest");
+    if (!version.is_number_integer() || version.get<int64_t>() != 1)
+      throw std::runtime_error("unsupported format_version " + version.dump() + " (this reader reads 1)");
+    m.command = text(j, "command", "manifest");
+    m.tool_version = text(j, "tool_version", "manifest");
+    m.index_header = plain_file_name(member(j, "index_header", "manifest"), "index_header");
+    m.index_sha256 = text(j.at("index_header"), "sha256", "index_header");
+    const json& tables = member(j, "tables", "manifest");
+    if (!tables.is_array()) throw std::runtime_error("'tables' must be an array");
+    for (const json& e : tables) {
       ManifestEntry t;
-      t.name = e.at("name").get<std::string>();
-      t.n = e.at("n").get<uint32_t>();
-      t.law = e.at("law").get<std::string>();
-      t.encoding = e.at("encoding").get<std::string>();
-      t.qs = e.at("qs").get<double>();
-      t.energy = e.at("energy").get<double>();
-      t.energy_ratio = e.at("energy_ratio_to_optimum").get<double>();
-      t.checksum = parse_hex64(e.at("checksum").get<std::string>(), t.name);
-      t.bin = plain_file_name(e.at("bin"), t.name);
-      t.bin_sha256 = e.at("bin").at("sha256").get<std::string>();
-      t.header = plain_file_name(e.at("header"), t.name);
-      t.header_sha256 = e.at("header").at("sha256").get<std::string>();
-      t.command = e.at("command").get<std::string>();
-      t.tool_version = e.at("tool_version").get<std::string>();
-      t.tuning = e.at("tuning");
+      t.name = text(e, "name", "table entry");
+      const std::string& w = t.name;
+      t.n = uint32_t(whole(e, "n", w, 1, kTableMaxN));
+      t.law = text(e, "law", w);
+      t.encoding = text(e, "encoding", w);
+      t.qs = number(e, "qs", w);
+      t.energy = number(e, "energy", w);
+      if (t.qs < 0 || t.energy < 0) throw std::runtime_error(w + ": qs and energy must not be negative");
+      t.energy_ratio = number(e, "energy_ratio_to_optimum", w);
+      t.checksum = parse_hex64(text(e, "checksum", w), w);
+      t.bin = plain_file_name(member(e, "bin", w), w);
+      t.bin_sha256 = text(e.at("bin"), "sha256", w);
+      t.header = plain_file_name(member(e, "header", w), w);
+      t.header_sha256 = text(e.at("header"), "sha256", w);
+      t.command = text(e, "command", w);
+      t.tool_version = text(e, "tool_version", w);
+      t.tuning = member(e, "tuning", w);
+      if (!t.tuning.is_object()) throw std::runtime_error(w + ": 'tuning' must be an object");
       m.tables.push_back(std::move(t));
     }
   } catch (const json::exception& e) {
@@ -144,10 +250,20 @@ Manifest parse_manifest(const std::string& text) {
   return m;
 }
 
+std::string read_manifest_bytes(const std::string& path) {
+  int fd = open_directory_of(path);
+  Fd guard{fd};
+  try {
+    return read_listed_file(fd, std::filesystem::path(path).filename().string(), kMaxTextBytes);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+}
+
 }  // namespace
 
 Manifest read_manifest(const std::string& path) {
-  std::string text = read_file_bytes(path);
+  std::string text = read_manifest_bytes(path);
   try {
     return parse_manifest(text);
   } catch (const std::runtime_error& e) {
@@ -157,13 +273,61 @@ Manifest read_manifest(const std::string& path) {
 
 namespace {
 
+std::string upper(std::string s) {
+  for (char& c : s)
+    if (c >= 'a' && c <= 'z') c = char(c - 'a' + 'A');
+  return s;
+}
+
+// The value of "#define MACRO value" (the first one), or nullptr-like empty optional.
+bool define_value(const std::string& header, const std::string& macro, std::string* value) {
+  const std::string key = "\n#define " + macro + " ";
+  size_t at = header.find(key);
+  if (at == std::string::npos) return false;
+  size_t begin = at + key.size(), end = header.find('\n', begin);
+  *value = header.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+  return true;
+}
+
+// The header's own macros against the .bin and the manifest: _QS, _ENERGY, _CHECKSUM_HI
+// and _LO, the include guard and the GLSL access macros (the points are checked elsewhere).
+void verify_header_macros(const std::string& header, const ManifestEntry& e, const LoadedTable& t,
+                          std::vector<std::string>& out) {
+  const std::string M = upper(e.name);
+  auto bad = [&](const std::string& what) { out.push_back(e.header + ": " + what); };
+  if (header.find("#ifndef " + M + "_H\n#define " + M + "_H\n") == std::string::npos)
+    bad("include guard " + M + "_H is missing");
+  std::string v;
+  auto check_double = [&](const std::string& macro, double want) {
+    double got = 0;
+    if (!define_value(header, macro, &v)) return bad("has no #define " + macro);
+    auto r = std::from_chars(v.data(), v.data() + v.size(), got);
+    if (r.ec != std::errc() || r.ptr != v.data() + v.size()) return bad("bad " + macro + " '" + v + "'");
+    if (got != want) bad(macro + " is " + v + ", expected " + double_literal(want));
+  };
+  check_double(M + "_QS", t.qs);
+  check_double(M + "_ENERGY", e.energy);
+  uint64_t halves = 0;
+  for (const char* half : {"_CHECKSUM_HI", "_CHECKSUM_LO"}) {
+    uint32_t h = 0;
+    bool ok = define_value(header, M + half, &v) && v.size() == 11 && v.rfind("0x", 0) == 0 && v.back() == 'u' &&
+              std::from_chars(v.data() + 2, v.data() + 10, h, 16).ptr == v.data() + 10;
+    if (!ok) return bad("bad or missing " + M + half);
+    halves = halves << 32 | h;
+  }
+  if (halves != t.checksum)
+    bad(M + "_CHECKSUM_HI/_LO give " + hex64(halves) + ", .bin has " + hex64(t.checksum));
+  for (const std::string& macro : {M + "_POINT(i)", M + "_IN_BUFFER", M + "_BUFFER"})
+    if (!define_value(header, macro, &v)) bad("has no #define " + macro + " (GLSL)");
+}
+
 // Problems with one listed table, each line prefixed with the file it concerns.
-void verify_entry(const std::filesystem::path& root, const ManifestEntry& e, std::vector<std::string>& out) {
+void verify_entry(int dirfd, const ManifestEntry& e, std::vector<std::string>& out) {
   std::string bin, header;
   try {
-    bin = read_file_bytes((root / e.bin).string());
-  } catch (const std::exception&) {
-    out.push_back(e.bin + ": missing or unreadable");
+    bin = read_listed_file(dirfd, e.bin, kMaxBinBytes);
+  } catch (const std::exception& ex) {
+    out.push_back(e.bin + ": " + ex.what());
     return;
   }
   if (std::string got = sha256_hex(bin); got != e.bin_sha256)
@@ -180,9 +344,9 @@ void verify_entry(const std::filesystem::path& root, const ManifestEntry& e, std
   if (t.checksum != e.checksum)
     out.push_back(e.bin + ": checksum " + hex64(t.checksum) + ", manifest says " + hex64(e.checksum));
   try {
-    header = read_file_bytes((root / e.header).string());
-  } catch (const std::exception&) {
-    out.push_back(e.header + ": missing or unreadable");
+    header = read_listed_file(dirfd, e.header, kMaxTextBytes);
+  } catch (const std::exception& ex) {
+    out.push_back(e.header + ": " + ex.what());
     return;
   }
   if (std::string got = sha256_hex(header); got != e.header_sha256)
@@ -197,30 +361,43 @@ void verify_entry(const std::filesystem::path& root, const ManifestEntry& e, std
   } catch (const std::exception& ex) {
     out.push_back(e.header + ": " + ex.what());
   }
+  verify_header_macros(header, e, t, out);
 }
 
 }  // namespace
 
+std::vector<std::string> verify_table_entry(const std::string& dir, const ManifestEntry& entry) {
+  std::vector<std::string> out;
+  int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return {dir + ": cannot open directory"};
+  Fd guard{fd};
+  verify_entry(fd, entry, out);
+  return out;
+}
+
 std::vector<std::string> verify_manifest(const std::string& manifest_path) {
   std::vector<std::string> out;
   Manifest m;
+  int dirfd = -1;
   try {
-    m = parse_manifest(read_file_bytes(manifest_path));
+    dirfd = open_directory_of(manifest_path);
+    m = parse_manifest(read_listed_file(dirfd, std::filesystem::path(manifest_path).filename().string(), kMaxTextBytes));
   } catch (const std::exception& e) {
+    if (dirfd >= 0) ::close(dirfd);
     return {e.what()};  // the caller names the manifest
   }
-  const std::filesystem::path root = std::filesystem::path(manifest_path).parent_path();
+  Fd guard{dirfd};
   std::set<std::string> names;
   for (const ManifestEntry& e : m.tables) {
     if (!names.insert(e.name).second) out.push_back(std::string(kManifestName) + ": table '" + e.name + "' listed twice");
-    verify_entry(root, e, out);
+    verify_entry(dirfd, e, out);
   }
   try {
-    std::string got = sha256_hex(read_file_bytes((root / m.index_header).string()));
+    std::string got = sha256_hex(read_listed_file(dirfd, m.index_header, kMaxTextBytes));
     if (got != m.index_sha256)
       out.push_back(m.index_header + ": sha256 mismatch: manifest says " + m.index_sha256 + ", file has " + got);
-  } catch (const std::exception&) {
-    out.push_back(m.index_header + ": missing or unreadable");
+  } catch (const std::exception& e) {
+    out.push_back(m.index_header + ": " + e.what());
   }
   return out;
 }

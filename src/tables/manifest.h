@@ -30,9 +30,12 @@ inline constexpr const char* kIndexHeaderName = "sbn_tables.h";
 // or a bad command/tool version.
 std::map<std::string, std::string> render_table_set(std::vector<BakedTable> tables, const BakeOptions& options);
 
-// Creates dir if needed and writes render_table_set's files, each to a temporary file then
-// renamed over the target, manifest.json last: a manifest never lists files that are not
-// complete. Files of earlier bakes that are no longer listed are left alone.
+// Creates dir if needed and writes render_table_set's files as one transaction
+// (util/directory_swap.h): the new set is staged beside dir, fsync'ed, and swapped in with
+// one atomic directory exchange, so dir holds the whole old set or the whole new set at
+// every moment, a kill or a full disk included. Takes dir's DirectoryLock (re-entrant) for
+// the write. Other files in dir (earlier tables no longer listed, a README) are carried
+// over. Throws std::runtime_error naming the file and the cause; the old set is then intact.
 void write_table_set(const std::string& dir, std::vector<BakedTable> tables, const BakeOptions& options);
 
 struct ManifestEntry {
@@ -49,14 +52,21 @@ struct Manifest {
   std::vector<ManifestEntry> tables;
 };
 
-// Throws std::runtime_error naming the file and the missing or malformed field.
+// Throws std::runtime_error naming the file and the missing or malformed field. Strict:
+// wrong JSON types, fractions or out-of-range counts, non-finite numbers, repeated keys and
+// a format_version other than the integer 1 are errors.
 Manifest read_manifest(const std::string& path);
 
 // Checks a directory against its manifest: every listed file exists with the listed SHA-256;
 // each .bin passes the loader with the listed N, qs and checksum; each header's N and
-// CHECKSUM defines match and its floats equal the .bin's bit for bit. Returns one line per
-// problem ("sbn_0256.bin: ..."); empty means everything matches.
+// CHECKSUM, CHECKSUM_HI/_LO, QS and ENERGY defines match, its include guard and GLSL access
+// macros are there, and its floats equal the .bin's bit for bit. Only regular files are
+// read, each up to a size cap (a FIFO or /dev/zero is refused, not read), all through one
+// open directory. Returns one line per problem ("sbn_0256.bin: ..."); empty means everything matches.
 std::vector<std::string> verify_manifest(const std::string& manifest_path);
+
+// The same checks for one table of dir's manifest (the index header aside).
+std::vector<std::string> verify_table_entry(const std::string& dir, const ManifestEntry& entry);
 
 // For re-run skipping: dir/manifest.json exists and verify_manifest finds nothing wrong.
 // (Whether the listed tables are the ones wanted is the caller's check, via read_manifest.)

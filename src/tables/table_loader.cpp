@@ -74,6 +74,7 @@ const char* table_error_name(TableError error) {
     case TableError::TrailingBytes: return "trailing-bytes";
     case TableError::ChecksumMismatch: return "checksum-mismatch";
     case TableError::NotUnitVector: return "not-unit-vector";
+    case TableError::BadQs: return "bad-qs";
   }
   return "unknown";
 }
@@ -133,6 +134,12 @@ TableLoad parse_table(const void* data, size_t size) {
   if (reserved != 0) return fail(TableError::BadReserved, "reserved field is " + std::to_string(reserved) + ", not 0");
   if (n == 0 || n > kTableMaxN)
     return fail(TableError::BadCount, "N = " + std::to_string(n) + " is out of range 1.." + std::to_string(kTableMaxN));
+  double qs = f64_at(p + 24);
+  if (!(qs >= 0.0 && qs <= 1.7976931348623157e308)) {  // false for NaN, inf and negatives
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%g", qs);
+    return fail(TableError::BadQs, std::string("qs is ") + buf + ", not a finite non-negative number");
+  }
   uint64_t payload_bytes = u64_at(p + 32);
   if (payload_bytes != uint64_t(n) * per_point)
     return fail(TableError::SizeMismatch, "size mismatch: payload is " + std::to_string(payload_bytes) + " bytes, N = " +
@@ -151,7 +158,7 @@ TableLoad parse_table(const void* data, size_t size) {
   TableLoad r;
   LoadedTable& t = r.table;
   t.n = n;
-  t.qs = f64_at(p + 24);
+  t.qs = qs;
   t.encoding = Encoding(encoding);
   t.checksum = sum;
   t.payload.assign(payload, payload + payload_bytes);

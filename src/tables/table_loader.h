@@ -41,6 +41,7 @@ enum class TableError {
   TrailingBytes,           // file is longer than header + payload
   ChecksumMismatch,        // FNV-1a of the payload differs from the stored one
   NotUnitVector,           // a point is not finite or not of unit length
+  BadQs,                   // qs is NaN, infinite or negative (last: the values above keep their numbers)
 };
 
 // Stable lower-case name of an error, e.g. "checksum-mismatch".
