@@ -18,6 +18,7 @@ namespace {
 struct Held {
   int fd = -1;
   int count = 0;
+  pid_t owner = 0;  // a forked child inherits this map, not the lock
 };
 // flock locks belong to open files, so a second open in the same process would wait for
 // itself: the process keeps one descriptor per lock inode and counts its holders.
@@ -45,6 +46,7 @@ DirectoryLock::DirectoryLock(const std::string& dir, Wait wait) {
   ino_ = st.st_ino;
   std::lock_guard<std::mutex> guard(g_mutex);
   Held& h = g_held[{dev_, ino_}];
+  if (h.count > 0 && h.owner != ::getpid()) h = Held{};  // the parent's entry, in a forked child
   if (h.count > 0) {
     ::close(fd);
     ++h.count;
@@ -68,12 +70,13 @@ DirectoryLock::DirectoryLock(const std::string& dir, Wait wait) {
   }
   h.fd = fd;
   h.count = 1;
+  h.owner = ::getpid();
 }
 
 DirectoryLock::~DirectoryLock() {
   std::lock_guard<std::mutex> guard(g_mutex);
   auto it = g_held.find({dev_, ino_});
-  if (it == g_held.end() || --it->second.count > 0) return;
+  if (it == g_held.end() || it->second.owner != ::getpid() || --it->second.count > 0) return;
   ::close(it->second.fd);  // releases the flock
   g_held.erase(it);
 }

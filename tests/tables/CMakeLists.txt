@@ -6,7 +6,8 @@ set(SBN_TABLES_TEST_DEFS
   SBN_TABLE_EXE="$<TARGET_FILE:sbn-table>"
   SBN_TABLES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../src/tables")
 
-add_executable(sbn_tables_tests test_bin.cpp test_header.cpp test_manifest.cpp test_oct32.cpp test_cli.cpp)
+add_executable(sbn_tables_tests test_bin.cpp test_header.cpp test_manifest.cpp test_oct32.cpp test_cli.cpp
+               test_transaction.cpp)
 target_link_libraries(sbn_tables_tests PRIVATE sbn_tables GTest::gtest_main)
 target_compile_definitions(sbn_tables_tests PRIVATE ${SBN_TABLES_TEST_DEFS})
 add_dependencies(sbn_tables_tests sbn-table)
