@@ -15,6 +15,7 @@
 #include <tuple>
 
 #include "render/image.h"
+#include "render/image_check.h"
 #include "util/atomic_file.h"
 
 namespace sbn::render {
@@ -52,8 +53,16 @@ struct Reader {
     if (v.buffer < 0 || v.buffer >= int(model.buffers.size())) fail("buffer view without a buffer");
     const tinygltf::Buffer& b = model.buffers[size_t(v.buffer)];
     *stride = v.byteStride ? v.byteStride : element_bytes;
-    size_t need = a.count ? a.byteOffset + (a.count - 1) * *stride + element_bytes : 0;
-    if (v.byteOffset + v.byteLength > b.data.size() || need > v.byteLength) fail("accessor runs past its buffer");
+    // Checked arithmetic: a crafted count or offset (2^63, 6148914691236517206) must not
+    // wrap a sum or a product around to a small number that passes the check.
+    size_t view_end = 0, need = 0;
+    if (__builtin_add_overflow(v.byteOffset, v.byteLength, &view_end) || view_end > b.data.size())
+      fail("buffer view runs past its buffer");
+    if (a.count > 0 && (__builtin_mul_overflow(a.count - 1, *stride, &need) ||
+                        __builtin_add_overflow(need, element_bytes, &need) ||
+                        __builtin_add_overflow(need, a.byteOffset, &need) || need > v.byteLength))
+      fail("accessor runs past its buffer view");
+    if (a.byteOffset > v.byteLength) fail("accessor runs past its buffer view");
     return b.data.data() + v.byteOffset + a.byteOffset;
   }
 
@@ -70,7 +79,9 @@ struct Reader {
     if (!ok || csize <= 0) fail(std::string(what) + ": unsupported component type");
     size_t stride;
     const unsigned char* p = elements(a, size_t(csize) * components, &stride);
-    std::vector<float> out(a.count * size_t(components));
+    size_t values = 0;  // cannot overflow once elements() passed, but say so in code
+    if (__builtin_mul_overflow(a.count, size_t(components), &values)) fail(std::string(what) + ": count too large");
+    std::vector<float> out(values);
     for (size_t i = 0; i < a.count; ++i)
       for (int c = 0; c < components; ++c) {
         const unsigned char* e = p + i * stride + size_t(c) * csize;
@@ -293,10 +304,26 @@ struct Loader {
 
 }  // namespace
 
+namespace {
+
+// tinygltf's own decoder, behind the checks of render/image_check.h.
+bool load_checked_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int width,
+                        int height, const unsigned char* bytes, int size, void* user_data) {
+  std::string problem = image_problem(bytes, size > 0 ? size_t(size) : 0);
+  if (!problem.empty()) {
+    if (err) *err += "image " + std::to_string(index) + ": " + problem + "\n";
+    return false;
+  }
+  return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, user_data);
+}
+
+}  // namespace
+
 Scene load_gltf(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": cannot open file");
   tinygltf::TinyGLTF gltf;
+  gltf.SetImageLoader(load_checked_image, nullptr);  // nullptr: the default options
   tinygltf::Model model;
   std::string err, warn;
   bool ok = ends_with(path, ".glb") ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)

@@ -14,3 +14,9 @@ add_test(NAME baker.committed_set_verifies
 add_test(NAME baker.sbn_bake_interrupt
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sbn_bake_interrupt_test.sh $<TARGET_FILE:sbn-bake> $<TARGET_FILE:sbn-table>)
 set_tests_properties(baker.sbn_bake_interrupt PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
+
+# Issue 11: lock, failed writes, damage reports, bad --out, non-regular targets, full stdout.
+add_test(NAME baker.sbn_bake_robustness
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sbn_bake_robustness_test.sh $<TARGET_FILE:sbn-bake>
+                 $<TARGET_FILE:sbn-table> $<TARGET_FILE:sbn-gen> $<TARGET_FILE:sbn-eval>)
+set_tests_properties(baker.sbn_bake_robustness PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")

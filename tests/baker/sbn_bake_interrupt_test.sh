@@ -27,7 +27,7 @@ interrupt() {  # signal: start a bake that must spend a while on N=768, kill it 
   now=$(cd "$dir/t" && sha256sum sbn_0024.bin sbn_0024.h sbn_0032.bin sbn_0032.h)
   [ "$now" = "$sha_before" ] || say "after SIG$sig: earlier tables changed"
   [ -e "$dir/t/sbn_0768.bin" ] && say "after SIG$sig: a half-baked N=768 was written"
-  ls "$dir/t" | grep -v -E '^(sbn_00(24|32)\.(bin|h)|sbn_tables\.h|manifest\.json)$|\.tmp\.' \
+  ls "$dir/t" | grep -v -E '^(sbn_00(24|32)\.(bin|h)|sbn_tables\.h|manifest\.json)$' \
     | sed 's/^/unexpected file: /' | grep . && say "after SIG$sig: stray files"
 }
 interrupt INT
@@ -37,5 +37,5 @@ interrupt KILL
 [ "$(grep -c 'current, kept' "$dir/log")" -eq 2 ] || say "completing run did not keep 24 and 32"
 "$table" verify "$dir/t/manifest.json" >/dev/null || say "completed set does not verify"
 [ -e "$dir/t/sbn_0768.bin" ] || say "N=768 missing after the completing run"
-ls "$dir/t" | grep -q '\.tmp\.' && say "temporary files left after the completing run"
+ls -a "$dir" "$dir/t" | grep -q -E 'sbn-stage|sbn-tmp' && say "temporary files left after the completing run"
 exit $fail

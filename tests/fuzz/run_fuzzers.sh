@@ -1,24 +1,65 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang (address + undefined sanitizers) and runs each
 # for a short while: SECONDS per target (default 10; run longer by hand, e.g. 600).
+# Objects are cached in WORK_DIR/obj and rebuilt when a source or a header it includes
+# changes (the glTF target compiles tinygltf, ~30 s of CPU, so only the first run pays).
 # usage: run_fuzzers.sh SOURCE_DIR WORK_DIR [SECONDS]
 set -euo pipefail
 src=$1 work=$2 secs=${3:-10}
-mkdir -p "$work"
+mkdir -p "$work/obj"
 flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-clang++ "${flags[@]}" -I"$src/src" "$src/tests/fuzz/fuzz_table_loader.cpp" "$src/src/tables/table_loader.cpp" \
-  -o "$work/fuzz_table_loader"
-clang++ "${flags[@]}" -I"$src/baker" "$src/tests/fuzz/fuzz_size_spec.cpp" "$src/baker/size_spec.cpp" \
-  -o "$work/fuzz_size_spec"
+inc=(-I"$src/src" -I"$src/baker" -I/usr/include/stb $(pkg-config --cflags OpenEXR))
 
-# Seed corpora: real tables (and damaged copies of one) and typical size specs.
-mkdir -p "$work/corpus_tables" "$work/corpus_sizes"
+# obj FILE.cpp: prints the cached object, compiling it if it or a dependency is newer.
+obj() {
+  local cpp=$1 o="$work/obj/$(echo "$1" | sed "s|^$src/||; s|/|_|g").o"
+  local stale=0
+  if [ ! -e "$o" ] || [ ! -e "$o.d" ] || [ "$0" -nt "$o" ]; then
+    stale=1
+  else
+    for dep in $(sed -e 's/^[^:]*://' -e 's/\\$//' "$o.d"); do
+      if [ "$dep" -nt "$o" ]; then stale=1; break; fi
+    done
+  fi
+  [ $stale -eq 0 ] || clang++ "${flags[@]}" "${inc[@]}" -MMD -MF "$o.d" -c "$cpp" -o "$o" >&2
+  echo "$o"
+}
+link() {  # link OUT SOURCES... [-- LIBS...]
+  local out=$1; shift
+  local objs=() libs=()
+  while [ $# -gt 0 ] && [ "$1" != "--" ]; do objs+=("$(obj "$1")"); shift; done
+  [ $# -gt 0 ] && shift && libs=("$@")
+  clang++ "${flags[@]}" "${objs[@]}" "${libs[@]}" -o "$out"
+}
+link "$work/fuzz_table_loader" "$src/tests/fuzz/fuzz_table_loader.cpp" "$src/src/tables/table_loader.cpp"
+link "$work/fuzz_size_spec" "$src/tests/fuzz/fuzz_size_spec.cpp" "$src/baker/size_spec.cpp"
+link "$work/fuzz_gltf" "$src/tests/fuzz/fuzz_gltf.cpp" "$src/tests/fuzz/tinygltf_impl.cpp" \
+  "$src/src/render/gltf.cpp" "$src/src/render/image_check.cpp" "$src/src/render/scene.cpp" \
+  "$src/src/render/image.cpp" "$src/src/util/atomic_file.cpp" -- $(pkg-config --libs OpenEXR)
+
+# Seed corpora: real tables (and damaged copies of one), typical size specs, and for glTF
+# the committed regression set (tests/fuzz/gltf_corpus: part of the KhronosGroup
+# glTF-Validator test files, and crafted files for the overflows of issue 11).
+rm -rf "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf"
+mkdir -p "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf"
 cp "$src"/tables/sbn_0032.bin "$src"/tables/sbn_0064.bin "$work/corpus_tables/"
 head -c 100 "$src/tables/sbn_0032.bin" >"$work/corpus_tables/truncated.bin"
 i=0
 for s in 32..4096 48,96,100..400:100 2 65536 4096..32 abc 0 32..64:0 1..8 7,7,7; do
   printf '%s' "$s" >"$work/corpus_sizes/seed$i"; i=$((i + 1))
 done
-# libFuzzer exits non-zero on a crash, a sanitizer report or an abort().
-"$work/fuzz_table_loader" -max_total_time="$secs" -max_len=4096 -print_final_stats=1 "$work/corpus_tables" 2>&1 | tail -3
-"$work/fuzz_size_spec" -max_total_time="$secs" -max_len=64 -print_final_stats=1 "$work/corpus_sizes" 2>&1 | tail -3
+cp "$src"/tests/fuzz/gltf_corpus/* "$work/corpus_gltf/"
+# libFuzzer exits non-zero on a crash, a sanitizer report, an abort() or a leak; then the
+# report is printed, else the final statistics (executions per target).
+export TMPDIR="$work"
+rm -rf "$work"/sbn-fuzz-gltf-*
+fuzz() {  # fuzz NAME ARGS...
+  local name=$1; shift
+  if ! "$work/$name" -max_total_time="$secs" -print_final_stats=1 "$@" >"$work/$name.log" 2>&1; then
+    echo "FAIL: $name (report in $work/$name.log):"; tail -60 "$work/$name.log"; exit 1
+  fi
+  echo "$name: $(grep -E 'stat::number_of_executed_units' "$work/$name.log" | tr -s ' ')"
+}
+fuzz fuzz_table_loader -max_len=4096 "$work/corpus_tables"
+fuzz fuzz_size_spec -max_len=64 "$work/corpus_sizes"
+fuzz fuzz_gltf -max_len=16384 -rss_limit_mb=2048 "$work/corpus_gltf"

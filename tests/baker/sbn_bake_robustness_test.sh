@@ -1,0 +1,100 @@
+#!/usr/bin/env bash
+# Nothing lost, ever (issue 11), end to end: a second bake waits for the lock, a write that
+# fails (file size limit) keeps the previous set byte for byte, damage is reported and never
+# dropped, user files in --out survive, a bad --out fails before any work, outputs refuse
+# non-regular targets, and a failed write to stdout is an error.
+# usage: sbn_bake_robustness_test.sh SBN_BAKE SBN_TABLE SBN_GEN SBN_EVAL
+set -u
+bake=$1 table=$2 gen=$3 eval=$4
+dir=$(mktemp -d)
+holder=
+trap '[ -n "$holder" ] && kill -KILL $holder 2>/dev/null; rm -rf "$dir"' EXIT
+fail=0
+say() { echo "FAIL: $*"; fail=1; }
+quick=(--iterations 200 --candidates 1)  # robustness, not quality: keep the bakes short
+sums() { (cd "$dir/t" && sha256sum manifest.json sbn_*.bin sbn_*.h sbn_tables.h notes.tmp.txt README.md); }
+
+"$bake" --sizes 24,32 "${quick[@]}" --out "$dir/t" 2>/dev/null || say "initial bake failed"
+echo "a user's file, named like the old temp files" >"$dir/t/notes.tmp.txt"
+echo "readme" >"$dir/t/README.md"
+
+# A second bake into the same directory waits for the first and says who holds it. (The
+# first is stopped once it is baking, so it holds the lock for as long as the test needs.)
+"$bake" --sizes 2048 --out "$dir/t" 2>"$dir/hold.log" &
+holder=$!
+for _ in $(seq 1 300); do grep -q "N=2048" "$dir/hold.log" 2>/dev/null && break; sleep 0.1; done
+kill -STOP $holder
+"$bake" --sizes 24 "${quick[@]}" --out "$dir/t" 2>"$dir/wait.log" &
+waiter=$!
+for _ in $(seq 1 100); do grep -q "in use by another bake" "$dir/wait.log" 2>/dev/null && break; sleep 0.1; done
+grep -q "in use by another bake (pid $holder); waiting" "$dir/wait.log" || say "second bake did not wait: $(cat "$dir/wait.log")"
+kill -0 $waiter 2>/dev/null || say "second bake did not wait for the lock"
+kill -KILL $holder; wait $holder 2>/dev/null; holder=
+wait $waiter || say "second bake failed after the first was killed: $(tail -2 "$dir/wait.log")"
+grep -q "N=24 current, kept" "$dir/wait.log" || say "second bake did not keep N=24"
+"$table" verify "$dir/t/manifest.json" >/dev/null || say "set does not verify after the lock test"
+[ -e "$dir/t/sbn_2048.bin" ] && say "the killed bake wrote N=2048"
+[ -e "$dir/t/notes.tmp.txt" ] || say "a user's *.tmp.* file was deleted"
+
+# A write stopped by the file size limit keeps the previous set byte for byte: once as a
+# kill mid-file (SIGXFSZ), once as a failed write (EFBIG, SIGXFSZ ignored); the next run
+# completes.
+before=$(sums)
+(ulimit -f 4; "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>/dev/null); rc=$?
+[ $rc -eq $((128 + $(kill -l XFSZ))) ] || say "bake past the file size limit: exit $rc, expected SIGXFSZ"
+[ "$(sums)" = "$before" ] || say "a write killed by SIGXFSZ changed the previous set"
+"$table" verify "$dir/t/manifest.json" >/dev/null || say "the previous set does not verify after SIGXFSZ"
+(ulimit -f 4; trap '' XFSZ; "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>"$dir/full.log"); rc=$?
+[ $rc -eq 2 ] || say "a bake that could not write: exit $rc"
+grep -q "File too large" "$dir/full.log" || say "no error naming the cause: $(tail -1 "$dir/full.log")"
+[ "$(sums)" = "$before" ] || say "a failed write changed the previous set"
+"$table" verify "$dir/t/manifest.json" >/dev/null || say "the previous set does not verify after a failed write"
+ls -a "$dir" | grep -q sbn-stage && say "staging directory left after a failed write"
+"$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>/dev/null || say "the run after a failed write failed"
+grep -q '"n": 48' "$dir/t/manifest.json" || say "N=48 missing after the completing run"
+
+# Damage is reported; a damaged table outside --sizes stops the bake, nothing is dropped.
+printf 'x' | dd of="$dir/t/sbn_0032.bin" bs=1 seek=100 conv=notrunc 2>/dev/null
+before=$(sha256sum "$dir/t/manifest.json")
+"$bake" --sizes 24 "${quick[@]}" --out "$dir/t" >/dev/null 2>"$dir/dmg.log"; rc=$?
+[ $rc -eq 2 ] || say "damaged table outside --sizes: exit $rc"
+grep -q "N=32 (sbn_0032) is DAMAGED: sbn_0032.bin: sha256 mismatch" "$dir/dmg.log" || say "damage not reported: $(cat "$dir/dmg.log")"
+grep -q "damaged table(s) N=32 .* not in --sizes" "$dir/dmg.log" || say "no advice to re-bake: $(cat "$dir/dmg.log")"
+[ "$(sha256sum "$dir/t/manifest.json")" = "$before" ] || say "the manifest was rewritten around a damaged table"
+"$bake" --sizes 32 "${quick[@]}" --out "$dir/t" 2>"$dir/fix.log" || say "re-bake of the damaged size failed"
+grep -q "N=32 will be re-baked" "$dir/fix.log" || say "re-bake not announced"
+"$table" verify "$dir/t/manifest.json" >/dev/null || say "set does not verify after the repair"
+[ "$(grep -c '"n": ' "$dir/t/manifest.json")" -eq 3 ] || say "a table was dropped: $(grep '"n": ' "$dir/t/manifest.json")"
+cp "$dir/t/manifest.json" "$dir/manifest.keep"
+echo '{"format": "sbn-table-manifest", "format_version": 1.9}' >"$dir/t/manifest.json"
+"$bake" --sizes 24 "${quick[@]}" --out "$dir/t" >/dev/null 2>"$dir/bad.log"; rc=$?
+[ $rc -eq 2 ] || say "unreadable manifest: exit $rc"
+grep -q "nothing is baked" "$dir/bad.log" || say "unreadable manifest: $(cat "$dir/bad.log")"
+cp "$dir/manifest.keep" "$dir/t/manifest.json"
+[ "$(cat "$dir/t/notes.tmp.txt")" = "a user's file, named like the old temp files" ] || say "user file changed"
+
+# A bad --out fails at once (before the device is opened), naming --out.
+"$bake" --sizes 24 --out "$dir/bad
+name" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q -- "--out: the directory name must be printable ASCII" "$dir/err" || say "newline in --out: exit $rc, $(cat "$dir/err")"
+mkdir -p "$dir/withsub/sub"
+"$bake" --sizes 24 "${quick[@]}" --out "$dir/withsub" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "holds 'sub'" "$dir/err" || say "--out holding a directory: exit $rc, $(cat "$dir/err")"
+
+# Outputs refuse targets that are not regular files, and leave them as they were.
+mkfifo "$dir/fifo"; ln -s "$dir/elsewhere" "$dir/link"
+for target in fifo link; do
+  "$gen" --method fibonacci --n 32 --out "$dir/$target" >/dev/null 2>"$dir/err"; rc=$?
+  [ $rc -eq 2 ] && grep -q "is not a regular file; refusing to replace it" "$dir/err" || say "--out $target: exit $rc, $(cat "$dir/err")"
+done
+[ -p "$dir/fifo" ] && [ -L "$dir/link" ] && [ ! -e "$dir/elsewhere" ] || say "a non-regular target was replaced"
+
+# A full stdout is an error, not exit 0.
+"$table" dump "$dir/t/sbn_0024.bin" >/dev/full 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "cannot write to standard output" "$dir/err" || say "sbn-table dump >/dev/full: exit $rc"
+"$gen" --method fibonacci --n 64 --out - >/dev/full 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "cannot write to standard output" "$dir/err" || say "sbn-gen --out - >/dev/full: exit $rc"
+"$gen" --method fibonacci --n 64 --out "$dir/p.txt" >/dev/null 2>&1
+"$eval" "$dir/p.txt" >/dev/full 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "cannot write to standard output" "$dir/err" || say "sbn-eval >/dev/full: exit $rc"
+exit $fail
