@@ -317,8 +317,17 @@ void verify_header_macros(const std::string& header, const ManifestEntry& e, con
   }
   if (halves != t.checksum)
     bad(M + "_CHECKSUM_HI/_LO give " + hex64(halves) + ", .bin has " + hex64(t.checksum));
-  for (const std::string& macro : {M + "_POINT(i)", M + "_IN_BUFFER", M + "_BUFFER"})
-    if (!define_value(header, macro, &v)) bad("has no #define " + macro + " (GLSL)");
+  // GLSL: both paths, the const array (IN_BUFFER 0) and the storage buffer (IN_BUFFER 1),
+  // each with its POINT(i); the buffer path also declares BUFFER.
+  for (const char* path : {"0", "1"})
+    if (header.find("\n#define " + M + "_IN_BUFFER " + path + "\n") == std::string::npos)
+      bad(std::string("has no #define ") + M + "_IN_BUFFER " + path + " (GLSL)");
+  size_t points = 0;
+  for (size_t at = header.find("\n#define " + M + "_POINT(i) "); at != std::string::npos;
+       at = header.find("\n#define " + M + "_POINT(i) ", at + 1))
+    ++points;
+  if (points != 2) bad("has " + std::to_string(points) + " #define " + M + "_POINT(i), expected 2 (GLSL)");
+  if (!define_value(header, M + "_BUFFER", &v)) bad("has no #define " + M + "_BUFFER (GLSL)");
 }
 
 // Problems with one listed table, each line prefixed with the file it concerns.

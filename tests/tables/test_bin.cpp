@@ -186,6 +186,22 @@ TEST(Loader, RejectsNonUnitPoint) {
   EXPECT_EQ(r.message.rfind("point 5 is not a unit vector", 0), 0u) << r.message;
 }
 
+TEST(Loader, RejectsNanInfiniteAndNegativeQs) {
+  const double nan = std::nan(""), inf = HUGE_VAL;
+  for (double qs : {nan, inf, -inf, -1.0}) {
+    std::string b = encode_table_bin(fibonacci_table(16));
+    uint64_t u;
+    std::memcpy(&u, &qs, 8);
+    put_u32(b, 24, uint32_t(u));
+    put_u32(b, 28, uint32_t(u >> 32));
+    reseal_header(b);
+    TableLoad r = parse(b);
+    EXPECT_EQ(r.error, TableError::BadQs) << qs;
+    EXPECT_EQ(r.message.rfind("qs is ", 0), 0u) << r.message;
+    EXPECT_STREQ(table_error_name(r.error), "bad-qs");
+  }
+}
+
 TEST(Loader, ReportsMissingFile) {
   TableLoad r = load_table("/nonexistent/sbn.bin");
   EXPECT_EQ(r.error, TableError::CannotOpen);

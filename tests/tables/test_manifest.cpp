@@ -1,5 +1,6 @@
 // Manifest: deterministic output, read-back, and verification that catches tampering.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "table_fixtures.h"
 #include "tables/manifest.h"
@@ -107,6 +108,87 @@ TEST(Manifest, RejectsDuplicateNamesAndPathsInFileNames) {
   m.replace(m.find("\"sbn_0128.bin\""), 14, "\"../x.bin\"");
   write_text(dir / "manifest.json", m);
   EXPECT_THROW(read_manifest((dir / "manifest.json").string()), std::runtime_error);
+}
+
+// Rewrites one piece of the manifest text; the test fails if the piece is not there.
+void edit_manifest(const ScratchDir& dir, const std::string& from, const std::string& to) {
+  std::string m = read_text(dir / "manifest.json");
+  size_t at = m.find(from);
+  ASSERT_NE(at, std::string::npos) << from;
+  m.replace(at, from.size(), to);
+  write_text(dir / "manifest.json", m);
+}
+
+// Each of these used to read as something else (n = 4294967328 as 32, 32.5 as 32, ...).
+TEST(Manifest, ParsingIsStrict) {
+  const std::vector<std::pair<std::string, std::string>> edits = {
+      {"\"n\": 128", "\"n\": 4294967424"},
+      {"\"n\": 128", "\"n\": 128.5"},
+      {"\"n\": 128", "\"n\": -128"},
+      {"\"n\": 128", "\"n\": \"128\""},
+      {"\"format_version\": 1", "\"format_version\": 1.9"},
+      {"\"format_version\": 1", "\"format_version\": true"},
+      {"\"tables\": [", "\"tables\": [], \"tables\": ["},
+      {"\"qs\": 105.25", "\"qs\": -105.25"},
+      {"\"name\": \"sbn_0128\"", "\"name\": \"sbn_0128\", \"name\": \"x\""},
+  };
+  for (const auto& [from, to] : edits) {
+    auto dir = baked();
+    edit_manifest(dir, from, to);
+    EXPECT_THROW(read_manifest((dir / "manifest.json").string()), std::runtime_error) << to;
+    EXPECT_FALSE(verify_manifest((dir / "manifest.json").string()).empty()) << to;
+  }
+  auto dir = baked();  // "tables" as an object of entries instead of an array
+  nlohmann::json j = nlohmann::json::parse(read_text(dir / "manifest.json"));
+  j["tables"] = nlohmann::json{{"a", j["tables"][0]}, {"b", j["tables"][1]}};
+  write_text(dir / "manifest.json", j.dump(2));
+  try {
+    read_manifest((dir / "manifest.json").string());
+    ADD_FAILURE() << "tables as an object was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("must be an array"), std::string::npos) << e.what();
+  }
+}
+
+// A header whose sha256 was updated in the manifest along with it: its own macros must
+// still agree with the .bin and the manifest.
+TEST(Manifest, VerifyChecksTheHeaderMacros) {
+  const std::vector<std::pair<std::string, std::string>> edits = {
+      {"#define SBN_0128_QS 105.25\n", "#define SBN_0128_QS 105.5\n"},
+      {"#define SBN_0128_ENERGY 0.0140101234567\n", "#define SBN_0128_ENERGY 0.5\n"},
+      {"#define SBN_0128_CHECKSUM_LO 0x", "#define SBN_0128_CHECKSUM_LO 0x1"},
+      {"#ifndef SBN_0128_H\n", "#ifndef SBN_0128_X\n"},
+      {"#define SBN_0128_IN_BUFFER 1\n", "\n"},
+      {"#define SBN_0128_POINT(i) sbn_0128[i]\n", "\n"},
+  };
+  for (const auto& [from, to] : edits) {
+    auto dir = baked();
+    std::string h = read_text(dir / "sbn_0128.h");
+    size_t at = h.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    h.replace(at, from.size(), to);
+    if (to.find("CHECKSUM_LO 0x1") != std::string::npos) h.erase(at + to.size(), 1);  // keep 8 digits
+    std::string old_sha = sha256_hex(read_text(dir / "sbn_0128.h"));
+    write_text(dir / "sbn_0128.h", h);
+    edit_manifest(dir, old_sha, sha256_hex(h));
+    auto problems = verify_manifest((dir / "manifest.json").string());
+    ASSERT_EQ(problems.size(), 1u) << to;
+    EXPECT_EQ(problems[0].rfind("sbn_0128.h: ", 0), 0u) << problems[0];
+  }
+}
+
+// verify reads only regular files, and none larger than a table can be.
+TEST(Manifest, VerifyRefusesFifosDevicesAndHugeFiles) {
+  auto dir = baked();
+  std::filesystem::remove(dir / "sbn_0064.bin");
+  ASSERT_EQ(::mkfifo((dir / "sbn_0064.bin").c_str(), 0644), 0);  // would block a plain read forever
+  std::filesystem::remove(dir / "sbn_0128.h");
+  std::filesystem::create_symlink("/dev/zero", dir / "sbn_0128.h");  // would grow until memory runs out
+  std::filesystem::resize_file(dir / "sbn_tables.h", (size_t(64) << 20) + 1);  // sparse, 64 MiB + 1
+  auto problems = verify_manifest((dir / "manifest.json").string());
+  EXPECT_EQ(problems, (std::vector<std::string>{
+                          "sbn_0064.bin: not a regular file", "sbn_0128.h: not a regular file",
+                          "sbn_tables.h: larger than any table file (67108865 bytes, limit 67108864)"}));
 }
 
 }  // namespace
