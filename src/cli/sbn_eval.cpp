@@ -120,7 +120,11 @@ int run(int argc, char** argv) {
   x.pcf_max = args.number("pcf-max", -1, 1e-9, kPi + 1e-9);
   // Read everything first: a bad file stops the run before any output.
   std::vector<sbn::Points> sets;
-  for (const auto& path : args.positional()) sets.push_back(sbn::read_point_file(path));
+  for (const auto& path : args.positional()) {
+    sets.push_back(sbn::read_point_file(path));
+    if (sets.back().size() < 2)  // energy, separation and the rest need a pair
+      throw sbn::UsageError(path + ": holds 1 point; the metrics need at least 2");
+  }
   nlohmann::json all = nlohmann::json::array();
   for (size_t k = 0; k < sets.size(); ++k) {
     const auto& path = args.positional()[k];

@@ -1,6 +1,7 @@
 #include "device/instance.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -59,7 +60,16 @@ Instance::Instance(bool validation) {
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
     throw NoDeviceError(std::string("no Vulkan driver found (vkCreateInstance: ") + vk_result_name(r) +
                         "): install the package mesa-vulkan-drivers for the lavapipe CPU device");
-  VK_CHECK(r);
+  if (r != VK_SUCCESS) {
+    // The loader reports an unparsable driver manifest (JSON) as VK_ERROR_OUT_OF_HOST_MEMORY:
+    // name the variable that points at it, since that is what the user set.
+    std::string hint = "check the Vulkan driver installation (mesa-vulkan-drivers for lavapipe)";
+    for (const char* var : {"VK_DRIVER_FILES", "VK_ICD_FILENAMES"})
+      if (const char* v = std::getenv(var); v && *v)
+        hint = std::string(var) + "=" + v + ": check that it names a valid driver manifest (JSON)";
+    throw NoDeviceError(std::string("cannot create a Vulkan instance (vkCreateInstance: ") + vk_result_name(r) + "); " +
+                        hint);
+  }
 
   if (validation) {
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(

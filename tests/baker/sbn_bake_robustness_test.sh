@@ -97,4 +97,13 @@ done
 "$gen" --method fibonacci --n 64 --out "$dir/p.txt" >/dev/null 2>&1
 "$eval" "$dir/p.txt" >/dev/full 2>"$dir/err"; rc=$?
 [ $rc -eq 2 ] && grep -q "cannot write to standard output" "$dir/err" || say "sbn-eval >/dev/full: exit $rc"
+
+# One point is not a point set; a garbage Vulkan driver manifest is named, not "out of memory".
+echo "0 0 1" >"$dir/one.txt"
+"$eval" "$dir/one.txt" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "holds 1 point" "$dir/err" || say "sbn-eval on 1 point: exit $rc, $(cat "$dir/err")"
+echo '{garbage' >"$dir/icd.json"
+VK_DRIVER_FILES="$dir/icd.json" "$gen" --method sbn --n 32 --out "$dir/p.txt" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "VK_DRIVER_FILES=$dir/icd.json: check that it names a valid driver manifest" "$dir/err" \
+  || say "garbage ICD JSON: exit $rc, $(cat "$dir/err")"
 exit $fail
