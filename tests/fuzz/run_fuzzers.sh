@@ -3,6 +3,7 @@
 # for a short while: SECONDS per target (default 10; run longer by hand, e.g. 600).
 # Objects are cached in WORK_DIR/obj and rebuilt when a source or a header it includes
 # changes (the glTF target compiles tinygltf, ~30 s of CPU, so only the first run pays).
+# Targets: the table loader, the --sizes parser, the glTF loader, manifest parse + verify.
 # usage: run_fuzzers.sh SOURCE_DIR WORK_DIR [SECONDS]
 set -euo pipefail
 src=$1 work=$2 secs=${3:-10}
@@ -37,11 +38,17 @@ link "$work/fuzz_gltf" "$src/tests/fuzz/fuzz_gltf.cpp" "$src/tests/fuzz/tinygltf
   "$src/src/render/gltf.cpp" "$src/src/render/image_check.cpp" "$src/src/render/scene.cpp" \
   "$src/src/render/image.cpp" "$src/src/util/atomic_file.cpp" -- $(pkg-config --libs OpenEXR)
 
+link "$work/fuzz_manifest" "$src/tests/fuzz/fuzz_manifest.cpp" "$src/src/tables/manifest.cpp" \
+  "$src/src/tables/table_loader.cpp" "$src/src/tables/table.cpp" "$src/src/tables/table_bin.cpp" \
+  "$src/src/tables/table_header.cpp" "$src/src/tables/oct32.cpp" "$src/src/tables/sha256.cpp" \
+  "$src/src/util/directory_lock.cpp" "$src/src/util/directory_swap.cpp" "$src/src/util/fault_point.cpp" \
+  "$src/src/util/atomic_file.cpp" -- -lcrypto
+
 # Seed corpora: real tables (and damaged copies of one), typical size specs, and for glTF
 # the committed regression set (tests/fuzz/gltf_corpus: part of the KhronosGroup
 # glTF-Validator test files, and crafted files for the overflows of issue 11).
-rm -rf "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf"
-mkdir -p "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf"
+rm -rf "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf" "$work/corpus_manifest" "$work/set"
+mkdir -p "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf" "$work/corpus_manifest" "$work/set"
 cp "$src"/tables/sbn_0032.bin "$src"/tables/sbn_0064.bin "$work/corpus_tables/"
 head -c 100 "$src/tables/sbn_0032.bin" >"$work/corpus_tables/truncated.bin"
 i=0
@@ -49,6 +56,12 @@ for s in 32..4096 48,96,100..400:100 2 65536 4096..32 abc 0 32..64:0 1..8 7,7,7;
   printf '%s' "$s" >"$work/corpus_sizes/seed$i"; i=$((i + 1))
 done
 cp "$src"/tests/fuzz/gltf_corpus/* "$work/corpus_gltf/"
+# The manifest target rewrites $work/set/manifest.json next to two real tables.
+cp "$src"/tables/sbn_0032.* "$src"/tables/sbn_0064.* "$src"/tables/sbn_tables.h "$work/set/"
+cp "$src/tables/manifest.json" "$work/corpus_manifest/committed.json"
+python3 -c 'import json,sys; m=json.load(open(sys.argv[1])); m["tables"]=[t for t in m["tables"] if t["n"] in (32, 64)]; print(json.dumps(m, indent=2))' \
+  "$src/tables/manifest.json" >"$work/corpus_manifest/two_tables.json"
+export SBN_FUZZ_TABLES="$work/set"
 # libFuzzer exits non-zero on a crash, a sanitizer report, an abort() or a leak; then the
 # report is printed, else the final statistics (executions per target).
 export TMPDIR="$work"
@@ -63,3 +76,4 @@ fuzz() {  # fuzz NAME ARGS...
 fuzz fuzz_table_loader -max_len=4096 "$work/corpus_tables"
 fuzz fuzz_size_spec -max_len=64 "$work/corpus_sizes"
 fuzz fuzz_gltf -max_len=16384 -rss_limit_mb=2048 "$work/corpus_gltf"
+fuzz fuzz_manifest -max_len=65536 "$work/corpus_manifest"
