@@ -7,8 +7,10 @@
 // and the oct32 decode and the unit-vector check are never reached.
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
 
 #include "tables/table_loader.h"
 
@@ -27,6 +29,7 @@ uint32_t u32_at(const uint8_t* p) { return uint32_t(p[0]) | uint32_t(p[1]) << 8 
 
 }  // namespace
 
+#ifndef SBN_FUZZ_NO_REPAIR  // bench/fuzz_reach.sh builds it without, for comparison
 extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size, size_t max_size, unsigned int seed) {
   size = LLVMFuzzerMutate(data, size, max_size);
   // One mutant in four keeps whatever libFuzzer made, so the early checks stay covered.
@@ -48,9 +51,25 @@ extern "C" size_t LLVMFuzzerCustomMutator(uint8_t* data, size_t size, size_t max
   put_u64(data + 48, sbn::fnv1a64(data, 48));
   return size;
 }
+#endif
+
+#ifdef SBN_FUZZ_COUNT  // bench/fuzz_reach.sh: how far the executed inputs get
+namespace {
+struct Counts {
+  std::map<std::string, size_t> by_result;
+  ~Counts() {
+    for (const auto& [name, count] : by_result) std::fprintf(stderr, "reach: %s %zu\n", name.c_str(), count);
+  }
+} g_counts;
+}  // namespace
+#endif
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   sbn::TableLoad load = sbn::parse_table(data, size);
+#ifdef SBN_FUZZ_COUNT
+  ++g_counts.by_result[std::string(sbn::table_error_name(load.error)) +
+                       (load.ok() && load.table.encoding == sbn::Encoding::Oct32 ? "(oct32)" : "")];
+#endif
   if (!load.ok()) {
     if (load.message.empty()) std::abort();  // every rejection says why
     return 0;
