@@ -306,15 +306,27 @@ struct Loader {
 
 namespace {
 
-// tinygltf's own decoder, behind the checks of render/image_check.h.
+// tinygltf's own decoder, behind two checks: the image's buffer view lies inside its buffer
+// (tinygltf 2.7.0 passes &buffer.data[byteOffset] and byteLength unchecked, so a crafted
+// view made stb read past the buffer), and render/image_check.h. user_data is the model
+// being loaded; its buffers and views are parsed before the images.
 bool load_checked_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int width,
                         int height, const unsigned char* bytes, int size, void* user_data) {
-  std::string problem = image_problem(bytes, size > 0 ? size_t(size) : 0);
+  const auto& model = *static_cast<const tinygltf::Model*>(user_data);
+  std::string problem;
+  if (image->bufferView >= 0) {
+    const tinygltf::BufferView& v = model.bufferViews.at(size_t(image->bufferView));  // tinygltf checked the index
+    size_t end = 0;
+    if (v.buffer < 0 || size_t(v.buffer) >= model.buffers.size() ||
+        __builtin_add_overflow(v.byteOffset, v.byteLength, &end) || end > model.buffers[size_t(v.buffer)].data.size())
+      problem = "buffer view runs past its buffer";
+  }
+  if (problem.empty()) problem = image_problem(bytes, size > 0 ? size_t(size) : 0);
   if (!problem.empty()) {
     if (err) *err += "image " + std::to_string(index) + ": " + problem + "\n";
     return false;
   }
-  return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, user_data);
+  return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, nullptr);  // default options
 }
 
 }  // namespace
@@ -323,8 +335,8 @@ Scene load_gltf(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": cannot open file");
   tinygltf::TinyGLTF gltf;
-  gltf.SetImageLoader(load_checked_image, nullptr);  // nullptr: the default options
   tinygltf::Model model;
+  gltf.SetImageLoader(load_checked_image, &model);
   std::string err, warn;
   bool ok = ends_with(path, ".glb") ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
                                     : gltf.LoadASCIIFromFile(&model, &err, &warn, path);

@@ -68,7 +68,7 @@ export TMPDIR="$work"
 rm -rf "$work"/sbn-fuzz-gltf-*
 fuzz() {  # fuzz NAME ARGS...
   local name=$1; shift
-  if ! "$work/$name" -max_total_time="$secs" -print_final_stats=1 "$@" >"$work/$name.log" 2>&1; then
+  if ! "$work/$name" -max_total_time="$secs" -print_final_stats=1 -artifact_prefix="$work/" "$@" >"$work/$name.log" 2>&1; then
     echo "FAIL: $name (report in $work/$name.log):"; tail -60 "$work/$name.log"; exit 1
   fi
   echo "$name: $(grep -E 'stat::number_of_executed_units' "$work/$name.log" | tr -s ' ')"

@@ -102,11 +102,25 @@ Files prepare(const fs::path& dir) {
 }
 
 // The next run (no faults) completes and leaves exactly the new set and nothing else.
-void next_run_completes(const fs::path& dir, const Files& before, const std::string& what) {
-  ASSERT_NO_THROW(write_table_set(dir.string(), new_set(), kOptions)) << what;
-  EXPECT_EQ(snapshot(dir), expected_after(new_set(), before)) << what;
-  EXPECT_EQ(verify_manifest((dir / "manifest.json").string()), std::vector<std::string>{}) << what;
-  EXPECT_FALSE(fs::exists(staging_directory(dir.string()))) << what << ": staging directory left behind";
+bool next_run_completes(const fs::path& dir, const Files& before, const std::string& what) {
+  try {
+    write_table_set(dir.string(), new_set(), kOptions);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << what << ": the next run failed: " << e.what();
+    return false;
+  }
+  bool ok = snapshot(dir) == expected_after(new_set(), before) && verify_manifest((dir / "manifest.json").string()).empty() &&
+            !fs::exists(staging_directory(dir.string()));
+  EXPECT_TRUE(ok) << what << ": the next run did not leave exactly the new set";
+  return ok;
+}
+
+// One line per injected failure, for docs/robustness.md.
+void report(const char* fault, size_t step, const std::string& name, bool old_kept, bool new_whole, bool verifies,
+            bool next_ok) {
+  std::printf("%-6s step %2zu %-30s -> %s, verify %s, next run %s\n", fault, step, name.c_str(),
+              old_kept ? "previous set byte-identical" : new_whole ? "new set whole" : "MIXED SET",
+              verifies ? "ok" : "FAILS", next_ok ? "completes" : "FAILS");
 }
 
 // The fault points one clean write of the new set passes, in order.
@@ -162,12 +176,14 @@ TEST_F(Transaction, KillAtEveryStepLeavesOneWholeSet) {
     const std::string what = "kill before step " + std::to_string(k) + " (" + steps[k] + ")";
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << what;
     Files now = snapshot(dir_);
+    bool old_kept = now == before, new_whole = now == expected_after(new_set(), before);
     if (k <= commit)
-      EXPECT_EQ(now, before) << what << ": the previous set changed";
+      EXPECT_TRUE(old_kept) << what << ": the previous set changed";
     else
-      EXPECT_EQ(now, expected_after(new_set(), before)) << what << ": the new set is not whole";
-    EXPECT_EQ(verify_manifest((dir_ / "manifest.json").string()), std::vector<std::string>{}) << what;
-    next_run_completes(dir_, before, what);
+      EXPECT_TRUE(new_whole) << what << ": the new set is not whole";
+    bool verifies = verify_manifest((dir_ / "manifest.json").string()).empty();
+    EXPECT_TRUE(verifies) << what;
+    report("kill", k, steps[k], old_kept, new_whole, verifies, next_run_completes(dir_, before, what));
   }
 }
 
@@ -195,16 +211,21 @@ TEST_F(Transaction, FailedSystemCallAtEveryStepKeepsThePreviousSet) {
         EXPECT_NE(message.find(std::strerror(err)), std::string::npos) << what << ": " << message;
       }
       if (steps[k].rfind("fsync-parent", 0) == 0) after_commit = true;
+      Files now = snapshot(dir_);
+      bool old_kept = now == before, new_whole = now == expected_after(new_set(), before);
+      bool verifies = verify_manifest((dir_ / "manifest.json").string()).empty();
+      EXPECT_TRUE(verifies) << what;
       if (after_commit) {
-        EXPECT_EQ(snapshot(dir_), expected_after(new_set(), before)) << what;
+        EXPECT_TRUE(new_whole) << what;
         if (!remove_old) {
           EXPECT_NE(message.find("the new set is in place"), std::string::npos) << message;
         }
       } else {
-        EXPECT_EQ(snapshot(dir_), before) << what << ": the previous set changed";
+        EXPECT_TRUE(old_kept) << what << ": the previous set changed";
         EXPECT_FALSE(fs::exists(staging_directory(dir_.string()))) << what << ": staging directory left";
       }
-      next_run_completes(dir_, before, what);
+      report(err == EIO ? "EIO" : "ENOSPC", k, steps[k], old_kept, new_whole, verifies,
+             next_run_completes(dir_, before, what));
     }
   }
 }
