@@ -147,7 +147,7 @@ void carry(const fs::path& from, const fs::path& to, mode_t type) {
   if (int e = step("link", to, [&] { return ::link(from.c_str(), to.c_str()); })) fail("cannot link", to, e);
 }
 
-// Makes the two directories trade places; probing uses it too.
+// Makes the two directories trade places (the commit point of a write).
 int exchange(const fs::path& a, const fs::path& b) {
   return step("exchange", b, [&] { return ::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE); });
 }
