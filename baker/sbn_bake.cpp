@@ -111,6 +111,13 @@ int bake(int argc, char** argv) {
   } catch (const std::runtime_error& e) {
     throw UsageError(std::string("--out: ") + e.what());
   }
+  {
+    std::string cwd = std::filesystem::current_path().string() + "/",
+                real = std::filesystem::canonical(dir).string() + "/";
+    if (cwd.rfind(real, 0) == 0)
+      std::fprintf(stderr, "sbn-bake: note: the working directory is inside --out %s, which each write replaces "
+                   "as a whole; 'cd %s' afterwards to see the new set\n", out.c_str(), real.c_str());
+  }
   nlohmann::json settings_json = {{"law", law_name(settings.law)},
                                   {"max_iterations", settings.max_iterations},
                                   {"tolerance", settings.tolerance},
