@@ -279,7 +279,7 @@ std::string upper(std::string s) {
   return s;
 }
 
-// The value of "#define MACRO value" (the first one), or nullptr-like empty optional.
+// The value of the first "#define MACRO value" line; false if there is none.
 bool define_value(const std::string& header, const std::string& macro, std::string* value) {
   const std::string key = "\n#define " + macro + " ";
   size_t at = header.find(key);
