@@ -29,6 +29,7 @@ sbn_table_error to_c(sbn::TableError e) {
     case sbn::TableError::TrailingBytes: return SBN_TABLE_TRAILING_BYTES;
     case sbn::TableError::ChecksumMismatch: return SBN_TABLE_CHECKSUM_MISMATCH;
     case sbn::TableError::NotUnitVector: return SBN_TABLE_NOT_UNIT_VECTOR;
+    case sbn::TableError::BadQs: return SBN_TABLE_BAD_QS;
   }
   return SBN_TABLE_OTHER_ERROR;
 }
@@ -99,7 +100,7 @@ const char* sbn_table_error_name(sbn_table_error e) {
   using E = sbn::TableError;
   for (E x : {E::None, E::CannotOpen, E::Truncated, E::BadMagic, E::BadEndianness, E::UnsupportedVersion,
               E::HeaderChecksumMismatch, E::UnsupportedEncoding, E::BadReserved, E::BadCount, E::SizeMismatch,
-              E::TrailingBytes, E::ChecksumMismatch, E::NotUnitVector})
+              E::TrailingBytes, E::ChecksumMismatch, E::NotUnitVector, E::BadQs})
     if (to_c(x) == e) return sbn::table_error_name(x);
   if (e == SBN_TABLE_OUT_OF_MEMORY) return "out-of-memory";
   if (e == SBN_TABLE_OTHER_ERROR) return "other-error";

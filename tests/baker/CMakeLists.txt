@@ -19,3 +19,9 @@ add_executable(committed_tables_tests committed_tables_test.cpp)
 target_link_libraries(committed_tables_tests PRIVATE sbn_table_manifest sbn_quality sbn_descent GTest::gtest_main)
 target_compile_definitions(committed_tables_tests PRIVATE SBN_COMMITTED_TABLES="${PROJECT_SOURCE_DIR}/tables")
 gtest_discover_tests(committed_tables_tests TEST_PREFIX baker. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
+
+# Issue 11: lock, failed writes, damage reports, bad --out, non-regular targets, full stdout.
+add_test(NAME baker.sbn_bake_robustness
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sbn_bake_robustness_test.sh $<TARGET_FILE:sbn-bake>
+                 $<TARGET_FILE:sbn-table> $<TARGET_FILE:sbn-gen> $<TARGET_FILE:sbn-eval>)
+set_tests_properties(baker.sbn_bake_robustness PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")

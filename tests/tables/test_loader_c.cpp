@@ -65,6 +65,7 @@ TEST(LoaderC, ErrorsCarryTheLoadersCodeAndMessage) {
 TEST(LoaderC, EveryErrorHasTheCxxName) {
   EXPECT_STREQ(sbn_table_error_name(SBN_TABLE_OK), "ok");
   EXPECT_STREQ(sbn_table_error_name(SBN_TABLE_NOT_UNIT_VECTOR), "not-unit-vector");
+  EXPECT_STREQ(sbn_table_error_name(SBN_TABLE_BAD_QS), table_error_name(TableError::BadQs));
   EXPECT_STREQ(sbn_table_error_name(SBN_TABLE_BAD_MAGIC), table_error_name(TableError::BadMagic));
   EXPECT_STREQ(sbn_table_error_name(SBN_TABLE_OUT_OF_MEMORY), "out-of-memory");
   EXPECT_STREQ(sbn_table_error_name(static_cast<sbn_table_error>(99)), "unknown");
