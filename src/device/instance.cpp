@@ -1,9 +1,12 @@
 #include "device/instance.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
+
+#include <unistd.h>
 
 #include "device/vk_check.h"
 
@@ -57,16 +60,30 @@ Instance::Instance(bool validation) {
   if (validation) info.pNext = &messenger_info;
 
   VkResult r = vkCreateInstance(&info, nullptr, &instance_);
-  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+  // An unparsable driver manifest (JSON) named by VK_DRIVER_FILES comes back as
+  // VK_ERROR_OUT_OF_HOST_MEMORY from loader 1.3.239 (Debian 12) and as
+  // VK_ERROR_INCOMPATIBLE_DRIVER from 1.4.309 (Debian 13): name the variable the user set.
+  // (A variable naming only missing files is the plain "no driver" case.)
+  std::string driver_files;
+  for (const char* var : {"VK_DRIVER_FILES", "VK_ICD_FILENAMES"}) {
+    const char* v = std::getenv(var);
+    if (!v || !*v || !driver_files.empty()) continue;
+    std::string list = v;
+    bool any_exists = false;
+    for (size_t at = 0; at <= list.size();) {
+      size_t end = std::min(list.find(':', at), list.size());
+      any_exists = any_exists || (end > at && access(list.substr(at, end - at).c_str(), F_OK) == 0);
+      at = end + 1;
+    }
+    if (any_exists) driver_files = std::string(var) + "=" + v + ": check that it names a valid driver manifest (JSON)";
+  }
+  if ((r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED) && driver_files.empty())
     throw NoDeviceError(std::string("no Vulkan driver found (vkCreateInstance: ") + vk_result_name(r) +
                         "): install the package mesa-vulkan-drivers for the lavapipe CPU device");
   if (r != VK_SUCCESS) {
-    // The loader reports an unparsable driver manifest (JSON) as VK_ERROR_OUT_OF_HOST_MEMORY:
-    // name the variable that points at it, since that is what the user set.
-    std::string hint = "check the Vulkan driver installation (mesa-vulkan-drivers for lavapipe)";
-    for (const char* var : {"VK_DRIVER_FILES", "VK_ICD_FILENAMES"})
-      if (const char* v = std::getenv(var); v && *v)
-        hint = std::string(var) + "=" + v + ": check that it names a valid driver manifest (JSON)";
+    std::string hint = driver_files.empty()
+                           ? "check the Vulkan driver installation (mesa-vulkan-drivers for lavapipe)"
+                           : driver_files;
     throw NoDeviceError(std::string("cannot create a Vulkan instance (vkCreateInstance: ") + vk_result_name(r) + "); " +
                         hint);
   }
