@@ -1,6 +1,8 @@
 // sbn-gen: generates one point set on the unit sphere and writes it as "x y z" lines.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <string>
 
@@ -39,7 +41,8 @@ const char* kHelp =
     "  --descent-iterations K  then descend eq. 4 itself in double precision (L-BFGS) for\n"
     "                       at most K iterations (default 3000; 0: the paper's dynamics only)\n"
     "  --init I             random (default), fibonacci, or a point file\n"
-    "  --seed S             seed of the random start / random method (default 1)\n"
+    "  --seed S             seed of the random start / random method (default 1); below\n"
+    "                       N = 16 a random start is 4 seeded starts, the lowest energy kept\n"
     "  --engine E           gpu (Vulkan, default) or cpu (the double-precision twin)\n";
 
 int gen(int argc, char** argv) {
@@ -100,33 +103,51 @@ int gen(int argc, char** argv) {
     PlateauRule rule;
     rule.max_iterations = p.max_iterations;
     rule.plateau = plateau;
+    // Below kTinyN, random starts: several seeded starts, the lowest final energy kept.
+    const uint32_t starts = init == "random" && n < kTinyN ? kTinyNStarts : 1;
     PlateauRun run;
-    auto dynamics = [&](auto& sim) {
+    double dynamics_energy = 0, best = INFINITY;
+    char stage2[160] = " descent=off";
+    auto one_start = [&](auto& sim) {
       if (sim.start_report().jittered) std::fprintf(stderr, "sbn-gen: %s\n", describe(sim.start_report()).c_str());
-      run = run_to_plateau(sim, rule);
-      points = sim.positions();
+      PlateauRun this_run = run_to_plateau(sim, rule);
+      Points pts = sim.positions();
+      char this_stage2[160] = " descent=off";
+      if (descent.max_iterations > 0) {
+        DescentResult d = descend_energy(pts, descent);
+        pts = d.points;
+        std::snprintf(this_stage2, sizeof this_stage2, " descent_iterations=%u descent_stop=%s", d.iterations,
+                      d.stop.c_str());
+      }
+      double e = energy(pts);
+      if (e < best) {
+        best = e, points = std::move(pts), run = this_run, dynamics_energy = this_run.energy;
+        std::snprintf(stage2, sizeof stage2, "%s", this_stage2);
+      }
     };
+    auto start_k = [&](uint32_t k) { return k == 0 ? start : random_points(n, start_seed(seed, k)); };
     std::string device_name;
     double qs;
     if (engine == "gpu") {
       DeviceSession s = open_device(args);
-      GpuSimulation sim(*s.device, p, start);
-      dynamics(sim);
+      for (uint32_t k = 0; k < starts; ++k) {
+        GpuSimulation sim(*s.device, p, start_k(k));
+        one_start(sim);
+        qs = sim.qs();
+      }
       device_name = s.device->name();
-      qs = sim.qs();
     } else {
-      CpuSimulation sim(p, start);
-      dynamics(sim);
+      for (uint32_t k = 0; k < starts; ++k) {
+        CpuSimulation sim(p, start_k(k));
+        one_start(sim);
+        qs = sim.qs();
+      }
       device_name = "cpu-twin (double)";
-      qs = sim.qs();
     }
     const RunResult& r = run.run;
-    double dynamics_energy = run.energy;
-    char stage2[160] = " descent=off";
-    if (descent.max_iterations > 0) {
-      DescentResult d = descend_energy(points, descent);
-      points = d.points;
-      std::snprintf(stage2, sizeof stage2, " descent_iterations=%u descent_stop=%s", d.iterations, d.stop.c_str());
+    if (starts > 1) {
+      size_t len = std::strlen(stage2);
+      std::snprintf(stage2 + len, sizeof stage2 - len, " starts=%u", starts);
     }
     double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::snprintf(buf, sizeof buf,

@@ -40,6 +40,11 @@ struct SimParams {
 // Below this N the known optima (octahedron, icosahedron, bipyramids) hold exactly
 // antipodal pairs; such runs get their own charge and the antipode rounding.
 inline constexpr uint32_t kTinyN = 16;
+// Below kTinyN a run is cheap and the energy has several minima (N = 4: the square; N = 10:
+// a second one 5.7e-5 above the best), so sbn-gen tries this many seeded starts and keeps
+// the lowest energy; start k uses start_seed(seed, k).
+inline constexpr uint32_t kTinyNStarts = 4;
+inline uint64_t start_seed(uint64_t seed, uint32_t k) { return seed + uint64_t(k) * 0x9E3779B97F4A7C15ull; }
 inline constexpr double kTinyQs = 30.0;
 
 // The charge used when none is given: 10 (1024/N)^0.625 for N >= kTinyN (see

@@ -36,10 +36,11 @@ printf 'x' | dd of="$dir/a/sbn_0024.bin" bs=1 seek=100 conv=notrunc 2>/dev/null
 grep -q "current, kept" "$dir/log4" && say "a damaged size was kept"
 "$table" verify "$dir/a/manifest.json" || say "verify after repair failed"
 
-# --random-start-max-n 0: only the Fibonacci start is tried, and the flag is in the command.
-"$bake" --sizes 24 --out "$dir/fib" --random-start-max-n 0 2>"$dir/logf" || say "--random-start-max-n 0 failed"
-grep -q "start=random" "$dir/logf" && say "--random-start-max-n 0 still tried a random start"
-grep -q -- "--random-start-max-n 0" "$dir/fib/sbn_0024.h" || say "regenerating command lacks --random-start-max-n"
+# --descent-iterations 5: the eq. 4 descent stops at 5 iterations, and the flag is in the command.
+"$bake" --sizes 24 --out "$dir/fib" --descent-iterations 5 2>"$dir/logf" || say "--descent-iterations 5 failed"
+grep -q "start=fibonacci" "$dir/logf" && say "a lattice start was tried"
+grep -q "eq.4 descent: 5 iterations" "$dir/logf" || say "--descent-iterations 5 did not limit the descent"
+grep -q -- "--descent-iterations 5" "$dir/fib/sbn_0024.h" || say "regenerating command lacks --descent-iterations"
 
 # Bad input: one line, exit 2, nothing written.
 for spec in abc 0 4096..32 70000 32..64:0; do

@@ -1,5 +1,6 @@
-// sbn-gen's default pipeline (dynamics to the energy plateau, then the eq. 4 descent) reaches
-// the known optimum for N = 2..12 from every one of 20 seeds, with pair dots within 1e-6.
+// sbn-gen's default pipeline (below N = 16: 4 seeded starts, each dynamics to the energy
+// plateau then the eq. 4 descent, the lowest kept) reaches the same minimum for N = 2..12
+// from every one of 20 seeds, with pair dots within 1e-6 of the known optima.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,10 +24,16 @@ TEST_F(DefaultRun, TinyNReachesTheOptimumFromEverySeed) {
     std::vector<double> energies;
     double worst_dot = 0;
     for (uint64_t seed = 1; seed <= 20; ++seed) {
-      GpuSimulation sim(device(), SimParams{}, random_points(n, seed));
-      run_to_plateau(sim, PlateauRule{});
-      Points x = descend_energy(sim.positions(), DescentSettings{}).points;
-      energies.push_back(energy(x));
+      // sbn-gen's pipeline: kTinyNStarts seeded starts, each dynamics then descent, lowest kept.
+      Points x;
+      double e = INFINITY;
+      for (uint32_t k = 0; k < kTinyNStarts; ++k) {
+        GpuSimulation sim(device(), SimParams{}, random_points(n, start_seed(seed, k)));
+        run_to_plateau(sim, PlateauRule{});
+        Points y = descend_energy(sim.positions(), DescentSettings{}).points;
+        if (energy(y) < e) e = energy(y), x = y;
+      }
+      energies.push_back(e);
       double err = hard::dot_error(x);
       if (std::isfinite(err)) {
         worst_dot = std::max(worst_dot, err);
