@@ -38,10 +38,11 @@ TEST(CommittedTables, EverySizeIsBelowTheTableItReplaced) {
       if (e.n != n) continue;
       found = true;
       double e_now = energy(points_of(e));
-      if (n == 32)
+      if (n == 32) {
         EXPECT_LT(e_now, e_before * (1 + 1e-7)) << "N=" << n;
-      else
+      } else {
         EXPECT_LT(e_now, e_before) << "N=" << n;
+      }
     }
     EXPECT_TRUE(found) << "no table for N=" << n;
   }
@@ -59,8 +60,9 @@ TEST(CommittedTables, EveryTableIsStructureFree) {
     Points p = points_of(e);
     uint64_t seed = std::stoull(e.tuning.at("start").get<std::string>().substr(7));
     EXPECT_LE(neighbour_memory(p, random_points(e.n, seed)), kMaxNeighbourMemory) << e.name;
-    if (p.size() >= kMinRoughnessN && p.size() <= 2048)
+    if (p.size() >= kMinRoughnessN && p.size() <= 2048) {
       EXPECT_LE(spectral_roughness(p), kMaxSpectralRoughness) << e.name;
+    }
   }
 }
 
