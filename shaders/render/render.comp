@@ -1,7 +1,9 @@
 #version 450
 // QMC environment lighting, one invocation per pixel (docs/rendering.md):
 //   L = albedo / pi * (4 pi / N) * sum_k Lenv(w_k) V(p, w_k) max(0, n . w_k)
-// over the N directions of one baked table. "render_table.h" is a small per-variant
+// over the N directions of one baked table, or (WEIGHTED, the reference) the weighted sum
+//   L = albedo / pi * sum_k W_k V(p, w_k) max(0, n . w_k),  W_k = radiance x solid angle
+// of a quadrature of the environment map (src/render/reference.h). "render_table.h" is a small per-variant
 // wrapper that #includes the generated table header (sbn_0064.h, fibonacci_0032.h, ...)
 // and names its macros RT_N, RT_POINT(i), RT_IN_BUFFER, RT_BUFFER_DECL.
 #extension GL_GOOGLE_include_directive : require
@@ -11,10 +13,13 @@
 layout(local_size_x = 64) in;  // an 8 x 8 pixel tile per workgroup
 
 // Specialization constants, chosen from the scene (src/render/features.h).
-layout(constant_id = 0) const bool OCCLUSION = true;  // trace visibility rays
+// Visibility rays from a surface seen from its back are always traced; from the front they
+// can be left out only when the scene is convex (nothing lies in front of any triangle).
+layout(constant_id = 0) const bool FRONT_OCCLUSION = true;  // trace visibility rays from front faces
 layout(constant_id = 1) const bool TEXTURES = true;   // fetch base colour textures
 layout(constant_id = 2) const bool ROTATE = false;    // seeded random rotation of the set (per pixel or global)
 layout(constant_id = 3) const uint STACK_SIZE = 64;   // BVH traversal stack (BVH depth + 1)
+layout(constant_id = 4) const bool WEIGHTED = false;  // directions and weights from binding 9, not the table
 
 layout(push_constant) uniform Push {
   vec4 eye;      // camera position; w: ray offset along the geometric normal
@@ -22,7 +27,7 @@ layout(push_constant) uniform Push {
   vec4 right;    // camera right * tan(fov / 2) * aspect
   vec4 up;       // camera up * tan(fov / 2)
   uvec4 size;    // image width, height; environment width, height
-  uvec4 range;   // samples [x, y) of this dispatch; z: rotation seed;
+  uvec4 range;   // samples [x, y) of this dispatch (table or quadrature); z: rotation seed;
                  // w: bit 0 = first dispatch, bit 1 = one rotation for the whole image
 } pc;
 
@@ -36,7 +41,10 @@ layout(std430, binding = 6) readonly buffer Env { vec4 env_texels[]; };       //
 #if RT_IN_BUFFER
 layout(std430, binding = 7) RT_BUFFER_DECL;  // the .bin payload of the table
 #endif
-layout(std430, binding = 8) buffer Stats { uint stats[]; };  // [0] visibility rays, [1] texture fetches
+// Per pixel, accumulated over the dispatches like the pixels: (visibility rays, texture
+// fetches). The host sums them in 64 bits; one pixel's count is at most N.
+layout(std430, binding = 8) buffer Counts { uvec2 counts[]; };
+layout(std430, binding = 9) readonly buffer Quadrature { vec4 quad[]; };  // WEIGHTED: (w_k, 0), (W_k rgb, 0)
 
 #include "render_common.glsl"
 
@@ -206,10 +214,12 @@ void main() {
     vec4 a0 = attrs[4u * tri], a1 = attrs[4u * tri + 1u], a2 = attrs[4u * tri + 2u], a3 = attrs[4u * tri + 3u];
     float b0 = 1.0 - bc.x - bc.y;
     vec3 n = normalize(b0 * a0.xyz + bc.x * a1.xyz + bc.y * a2.xyz);
-    if (dot(ng, dir) > 0.0) {  // the back side: both normals face the viewer
+    const bool back = dot(ng, dir) > 0.0;
+    if (back) {  // the back side: both normals face the viewer
       ng = -ng;
       n = -n;
     }
+    const bool trace = FRONT_OCCLUSION || back;
     uint material = floatBitsToUint(v0.w);
     vec3 albedo = materials[2u * material].rgb;
     if (TEXTURES) {
@@ -225,22 +235,21 @@ void main() {
     if (ROTATE) R = random_rotation((pc.range.w & 2u) != 0u ? 0xffffffffu : pixel, pc.range.z);
     vec3 sum = vec3(0.0);
     for (uint k = pc.range.x; k < pc.range.y; ++k) {
-      vec3 w = RT_POINT(k);
+      vec3 w = WEIGHTED ? quad[2u * k].xyz : RT_POINT(k);
       if (ROTATE) w = R * w;
       float c = dot(n, w);
       // Directions below the geometric surface are blocked by the surface itself.
       if (c <= 0.0 || dot(ng, w) <= 0.0) continue;
-      if (OCCLUSION) {
+      if (trace) {
         ++visibility_rays;
         if (occluded(origin, w)) continue;
       }
-      sum += env(w) * c;
+      sum += (WEIGHTED ? quad[2u * k + 1u].rgb * pc.forward.w : env(w)) * c;
     }
-    // albedo / pi * (4 pi / N) = albedo * 4 / N
-    L = albedo * (4.0 / float(RT_N)) * sum;
+    // albedo / pi * (4 pi / N) = albedo * 4 / N; the quadrature's weights hold the solid angle.
+    L = WEIGHTED ? albedo * (1.0 / kPi) * sum : albedo * (4.0 / float(RT_N)) * sum;
   }
   vec4 previous = first ? vec4(0.0) : pixels[pixel];
   pixels[pixel] = vec4(previous.rgb + L, alpha);
-  if (visibility_rays > 0u) atomicAdd(stats[0], visibility_rays);
-  if (fetches > 0u) atomicAdd(stats[1], fetches);
+  counts[pixel] = (first ? uvec2(0u) : counts[pixel]) + uvec2(visibility_rays, fetches);
 }

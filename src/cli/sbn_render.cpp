@@ -9,6 +9,8 @@
 #include "cli/device_options.h"
 #include "render/gltf.h"
 #include "render/image.h"
+#include "render/output_pair.h"
+#include "render/reference.h"
 #include "render/renderer.h"
 #include "render/variants.h"
 
@@ -23,7 +25,10 @@ const char* kHelp =
     "\n"
     "  --samples N          directions: a size the build made tables for (default 32)\n"
     "  --set S              sbn (default), fibonacci, hammersley, sobol, lp, random\n"
-    "  --reference          the reference: 8192 spherical Fibonacci directions\n"
+    "  --reference          the reference: a quadrature of the environment map itself\n"
+    "                       (every texel, bright ones split into sub-texels; docs/rendering.md)\n"
+    "  --reference-directions K  its directions (default 16384)\n"
+    "  --reference-subsamples S  sub-texels per texel side (default 2)\n"
     "  --width W --height H image size (default 256 x 256)\n"
     "  --rotate             rotate the set randomly per pixel (seeded, reproducible)\n"
     "  --global-rotation    rotate the set by one random rotation for the whole image\n"
@@ -38,7 +43,8 @@ int render_main(int argc, char** argv) {
   using namespace sbn;
   using namespace sbn::render;
   std::set<std::string> options = {"scene", "env", "out", "samples", "set", "width", "height",
-                                   "seed", "env-intensity", "exposure", "samples-per-dispatch"};
+                                   "seed", "env-intensity", "exposure", "samples-per-dispatch",
+                                   "reference-directions", "reference-subsamples"};
   std::set<std::string> flags = {"help", "reference", "rotate", "global-rotation", "full-pipeline", "list-tables"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
@@ -51,12 +57,19 @@ int render_main(int argc, char** argv) {
   }
   for (const char* required : {"scene", "env", "out"})
     if (!args.has(required)) throw UsageError(std::string("--") + required + " is required (see --help)");
-  if (args.has("reference") && (args.has("samples") || args.has("set")))
+  const bool reference = args.has("reference");
+  if (reference && (args.has("samples") || args.has("set")))
     throw UsageError("--reference fixes the directions; drop --samples and --set");
-
-  const TableVariant& table = args.has("reference")
-                                  ? find_variant("fibonacci", 8192)
-                                  : find_variant(args.get("set", "sbn"), uint32_t(args.integer("samples", 32, 1, 1u << 20)));
+  if (reference && (args.has("rotate") || args.has("global-rotation")))
+    throw UsageError("--reference cannot be rotated (its directions carry the map's radiance)");
+  if (!reference && (args.has("reference-directions") || args.has("reference-subsamples")))
+    throw UsageError("--reference-directions and --reference-subsamples need --reference");
+  QuadratureParams qp;
+  qp.directions = uint32_t(args.integer("reference-directions", qp.directions, 1, 1u << 22));
+  qp.subsamples = uint32_t(args.integer("reference-subsamples", qp.subsamples, 1, 16));
+  const TableVariant* table =
+      reference ? nullptr
+                : &find_variant(args.get("set", "sbn"), uint32_t(args.integer("samples", 32, 1, 1u << 20)));
   RenderOptions ro;
   ro.width = uint32_t(args.integer("width", 256, 1, 16384));
   ro.height = uint32_t(args.integer("height", 256, 1, 16384));
@@ -68,6 +81,7 @@ int render_main(int argc, char** argv) {
   ro.samples_per_dispatch = uint32_t(args.integer("samples-per-dispatch", 0, 0, 1u << 20));
   const float exposure = float(args.number("exposure", 1.0, 0.0, 1e6));
   const std::string prefix = args.get("out", "");
+  check_output_prefix(prefix);  // before a render that can take minutes
 
   auto t0 = std::chrono::steady_clock::now();
   Scene scene = load_gltf(args.get("scene", ""));  // input errors come before the device opens
@@ -75,9 +89,26 @@ int render_main(int argc, char** argv) {
   DeviceSession session = open_device(args);
   Renderer renderer(*session.device, scene, env);
   if (args.has("full-pipeline")) ro.features = full_features(renderer.bvh());
-  RenderResult r = renderer.render(table, ro);
-  write_exr(r.image, prefix + ".exr");
-  write_png(r.image, prefix + ".png", exposure);
+  std::string name, path;
+  uint32_t n = 0;
+  double quadrature_seconds = 0.0;
+  RenderResult r;
+  if (reference) {
+    auto q0 = std::chrono::steady_clock::now();
+    Quadrature q = environment_quadrature(env, qp);
+    quadrature_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - q0).count();
+    r = renderer.render(q, ro);
+    n = q.size();
+    name = "reference";
+    path = "quadrature " + std::to_string(qp.subsamples) + "x" + std::to_string(qp.subsamples) +
+           " sub-texels, built in " + std::to_string(quadrature_seconds).substr(0, 5) + " s";
+  } else {
+    r = renderer.render(*table, ro);
+    n = table->n;
+    name = table->name;
+    path = table->in_buffer ? "storage buffer" : "const array";
+  }
+  write_output_pair(prefix, encode_exr(r.image), encode_png(r.image, exposure));
   const std::string rotation = !ro.rotate ? ""
                                : (ro.global_rotation ? ", one rotation seed " : ", rotated per pixel seed ") +
                                      std::to_string(ro.seed);
@@ -85,7 +116,7 @@ int render_main(int argc, char** argv) {
   std::printf(
       "sbn-render: %s (%s, N=%u) %ux%u%s; %zu triangles, %zu BVH nodes; %s; camera %s; %s: %.3f s in %u "
       "dispatch(es), wall %.2f s; %llu visibility rays; %s.exr %s.png\n",
-      table.name, table.in_buffer ? "storage buffer" : "const array", table.n, ro.width, ro.height,
+      name.c_str(), path.c_str(), n, ro.width, ro.height,
       rotation.c_str(), scene.triangle_count(),
       renderer.bvh().nodes.size(), describe(r.features).c_str(), scene.camera ? "from file" : "framed",
       session.device->name().c_str(), r.device_seconds, r.dispatches, wall, static_cast<unsigned long long>(r.visibility_rays), prefix.c_str(),

@@ -105,6 +105,10 @@ Image read_exr(const std::string& path) {
 }
 
 void write_exr(const Image& image, const std::string& path, bool half) {
+  write_file_atomically(path, encode_exr(image, half));
+}
+
+std::string encode_exr(const Image& image, bool half) {
   if (image.channels != 3) throw std::invalid_argument("write_exr: needs an RGB image");
   MemoryStream out;
   {
@@ -127,7 +131,7 @@ void write_exr(const Image& image, const std::string& path, bool half) {
     file.setFrameBuffer(fb);
     file.writePixels(int(image.height));
   }
-  write_file_atomically(path, out.bytes);
+  return out.bytes;
 }
 
 float tone_map(float linear, float exposure) {
@@ -166,11 +170,15 @@ std::string encode_png_rgb8(uint32_t width, uint32_t height, const std::vector<u
 }
 
 void write_png(const Image& image, const std::string& path, float exposure) {
+  write_file_atomically(path, encode_png(image, exposure));
+}
+
+std::string encode_png(const Image& image, float exposure) {
   if (image.channels != 3) throw std::invalid_argument("write_png: needs an RGB image");
   std::vector<uint8_t> px(image.data.size());
   for (size_t i = 0; i < px.size(); ++i)
     px[i] = uint8_t(std::lround(std::clamp(tone_map(image.data[i], exposure), 0.0f, 1.0f) * 255.0f));
-  write_file_atomically(path, encode_png_rgb8(image.width, image.height, px));
+  return encode_png_rgb8(image.width, image.height, px);
 }
 
 Image side_by_side(const std::vector<Image>& images, uint32_t gap, float background) {

@@ -21,6 +21,7 @@ struct Image {
 Image read_exr(const std::string& path);
 // Writes an RGB image as OpenEXR (ZIP compression), float or half channels, atomically.
 void write_exr(const Image& image, const std::string& path, bool half = false);
+std::string encode_exr(const Image& image, bool half = false);  // the file's bytes
 
 // The display mapping used for PNGs and for SSIM: exposure, Reinhard x / (1 + x) per
 // channel, then the sRGB transfer curve. Result in [0, 1].
@@ -30,6 +31,7 @@ std::vector<float> tone_mapped_luma(const Image& image, float exposure);
 
 // 8-bit RGB PNG of the tone-mapped image, written atomically.
 void write_png(const Image& image, const std::string& path, float exposure);
+std::string encode_png(const Image& image, float exposure);  // the file's bytes
 // PNG file bytes of 8-bit RGBA pixels (row-major, top row first).
 std::string encode_png_rgba8(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba);
 std::string encode_png_rgb8(uint32_t width, uint32_t height, const std::vector<uint8_t>& rgb);

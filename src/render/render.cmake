@@ -25,7 +25,7 @@ file(MAKE_DIRECTORY ${SBN_RENDER_GEN}/spv ${SBN_RENDER_GEN}/tables ${SBN_RENDER_
 # ---- the part without Vulkan: scenes, glTF, BVH, images, SSIM, sky ----
 add_library(sbn_render_core STATIC
   render/scene.cpp render/gltf.cpp render/bvh.cpp render/features.cpp
-  render/image.cpp render/ssim.cpp render/sky.cpp)
+  render/image.cpp render/ssim.cpp render/sky.cpp render/reference.cpp render/output_pair.cpp)
 target_include_directories(sbn_render_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${SBN_STB_INCLUDE_DIR})
 target_link_libraries(sbn_render_core PUBLIC sbn_util glm::glm
                       PRIVATE TinyGLTF::TinyGLTF OpenEXR::OpenEXR nlohmann_json::nlohmann_json)

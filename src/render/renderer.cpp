@@ -15,7 +15,7 @@ namespace sbn::render {
 
 namespace {
 
-constexpr uint32_t kBindings = 9;
+constexpr uint32_t kBindings = 10;
 constexpr uint32_t kTile = 8;  // 8 x 8 pixels per workgroup (local_size_x = 64)
 
 struct Push {
@@ -109,15 +109,32 @@ Camera Renderer::default_camera(float aspect) const {
   return scene_.camera ? *scene_.camera : frame_scene(scene_, aspect);
 }
 
-Features Renderer::features(const Camera& camera) const { return scene_features(scene_, bvh_, &camera.position); }
+Features Renderer::features() const { return scene_features(scene_, bvh_); }
 
 RenderResult Renderer::render(const TableVariant& table, const RenderOptions& o) {
+  auto table_buffer = upload(device_, table.xyz, table.in_buffer ? size_t(table.n) * 12 : 0);
+  auto no_quadrature = upload(device_, nullptr, 0);
+  return run(table.spirv, table.spirv_bytes, table.n, *table_buffer, *no_quadrature, false, o);
+}
+
+RenderResult Renderer::render(const Quadrature& q, const RenderOptions& o) {
+  if (o.rotate) throw std::invalid_argument("the reference's directions carry the map's radiance and cannot be rotated");
+  if (q.size() == 0) throw std::invalid_argument("the reference quadrature is empty");
+  // Any variant's module has the weighted path; its table goes unread.
+  const TableVariant& any = table_variants().front();
+  auto table_buffer = upload(device_, any.xyz, any.in_buffer ? size_t(any.n) * 12 : 0);
+  auto quadrature = upload(device_, q.entries.data(), q.entries.size() * sizeof(glm::vec4));
+  return run(any.spirv, any.spirv_bytes, q.size(), *table_buffer, *quadrature, true, o);
+}
+
+RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n, const Buffer& table_buffer,
+                           const Buffer& quadrature, bool weighted, const RenderOptions& o) {
   if (o.width == 0 || o.height == 0 || o.width > 16384 || o.height > 16384)
     throw std::invalid_argument("image size must be 1..16384 pixels per side");
   RenderResult result;
   const float aspect = float(o.width) / float(o.height);
   result.camera = o.camera ? *o.camera : default_camera(aspect);
-  result.features = o.features ? *o.features : features(result.camera);
+  result.features = o.features ? *o.features : features();
   const Features& f = result.features;
 
   const Camera& c = result.camera;
@@ -130,15 +147,14 @@ RenderResult Renderer::render(const TableVariant& table, const RenderOptions& o)
 
   const size_t pixels = size_t(o.width) * o.height;
   Buffer out(device_, pixels * 16);
-  Buffer stats(device_, 16);
-  std::memset(stats.data(), 0, 16);
-  auto table_buffer = upload(device_, table.xyz, table.in_buffer ? size_t(table.n) * 12 : 0);
+  Buffer counts(device_, pixels * 8);  // (visibility rays, texture fetches) per pixel
 
-  std::vector<uint32_t> spec = {f.occlusion ? 1u : 0u, f.textures ? 1u : 0u, o.rotate ? 1u : 0u,
-                                std::max(2u, f.stack_size)};
-  ComputePipeline pipeline(device_, table.spirv, table.spirv_bytes, kBindings, sizeof(Push), spec);
+  // Specialization constant ids 0..4 of render.comp.
+  std::vector<uint32_t> spec = {f.front_occlusion ? 1u : 0u, f.textures ? 1u : 0u, o.rotate ? 1u : 0u,
+                                std::max(2u, f.stack_size), weighted ? 1u : 0u};
+  ComputePipeline pipeline(device_, spirv, spirv_bytes, kBindings, sizeof(Push), spec);
   pipeline.bind({&out, buffers_->nodes.get(), buffers_->tris.get(), buffers_->attrs.get(), buffers_->materials.get(),
-                 buffers_->texels.get(), buffers_->env.get(), table_buffer.get(), &stats});
+                 buffers_->texels.get(), buffers_->env.get(), &table_buffer, &counts, &quadrature});
 
   Push push{};
   const float* e = &c.position.x;
@@ -157,13 +173,13 @@ RenderResult Renderer::render(const TableVariant& table, const RenderOptions& o)
   push.range[2] = o.seed;
 
   uint32_t chunk = o.samples_per_dispatch;
-  if (chunk == 0) chunk = uint32_t(std::clamp<size_t>((size_t(1) << 24) / pixels, 1, table.n));
+  if (chunk == 0) chunk = uint32_t(std::clamp<size_t>((size_t(1) << 24) / pixels, 1, std::max(n, 1u)));
   const uint32_t groups = ((o.width + kTile - 1) / kTile) * ((o.height + kTile - 1) / kTile);
   Commands cmd(device_);
   Timestamps ts(device_, 2);
-  for (uint32_t begin = 0; begin < table.n || begin == 0; begin += chunk) {
+  for (uint32_t begin = 0; begin < n || begin == 0; begin += chunk) {
     push.range[0] = begin;
-    push.range[1] = std::min(table.n, begin + chunk);
+    push.range[1] = std::min(n, begin + chunk);
     push.range[3] = (begin == 0 ? 1u : 0u) | (o.global_rotation ? 2u : 0u);
     VkCommandBuffer cb = cmd.begin();
     ts.reset(cb);
@@ -173,10 +189,13 @@ RenderResult Renderer::render(const TableVariant& table, const RenderOptions& o)
     cmd.submit_and_wait();
     result.device_seconds += ts.seconds_between(0, 1);
     ++result.dispatches;
-    if (table.n == 0) break;
+    if (n == 0) break;
   }
-  result.visibility_rays = stats.as<uint32_t>()[0];
-  result.texture_fetches = stats.as<uint32_t>()[1];
+  const uint32_t* count = counts.as<uint32_t>();
+  for (size_t i = 0; i < pixels; ++i) {
+    result.visibility_rays += count[2 * i];
+    result.texture_fetches += count[2 * i + 1];
+  }
   result.image = Image(o.width, o.height, 3);
   const float* px = out.as<float>();
   for (size_t i = 0; i < pixels; ++i)

@@ -6,10 +6,12 @@
 #include <memory>
 #include <optional>
 
+#include "device/buffer.h"
 #include "device/device.h"
 #include "render/bvh.h"
 #include "render/features.h"
 #include "render/image.h"
+#include "render/reference.h"
 #include "render/scene.h"
 #include "render/variants.h"
 
@@ -32,7 +34,8 @@ struct RenderResult {
   Camera camera;
   double device_seconds = 0.0;  // sum of the dispatches' timestamp intervals
   uint32_t dispatches = 0;
-  uint64_t visibility_rays = 0, texture_fetches = 0;  // counted by the shader
+  // Counted by the shader per pixel (each at most N) and summed here in 64 bits.
+  uint64_t visibility_rays = 0, texture_fetches = 0;
 };
 
 class Renderer {
@@ -44,13 +47,18 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   RenderResult render(const TableVariant& table, const RenderOptions& options);
+  // The reference: the weighted directions of an environment quadrature (reference.h),
+  // built from the same map this renderer was given. No rotation (throws).
+  RenderResult render(const Quadrature& quadrature, const RenderOptions& options);
   const Bvh& bvh() const { return bvh_; }
-  // The features of the scene seen from `camera` (what render() uses by default).
-  Features features(const Camera& camera) const;
+  // The features of the scene (what render() uses by default).
+  Features features() const;
   Camera default_camera(float aspect) const;
 
  private:
   struct Buffers;
+  RenderResult run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n, const Buffer& table, const Buffer& quadrature,
+                   bool weighted, const RenderOptions& options);
   const Device& device_;
   Scene scene_;
   Bvh bvh_;

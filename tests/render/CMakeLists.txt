@@ -3,7 +3,7 @@ if(NOT TARGET sbn_render)
   return()  # render part skipped (its packages are missing)
 endif()
 
-add_executable(render_core_tests test_image.cpp test_scene.cpp)
+add_executable(render_core_tests test_image.cpp test_scene.cpp test_reference.cpp test_output_pair.cpp)
 target_include_directories(render_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(render_core_tests PRIVATE sbn_render_core GTest::gtest_main)
 target_compile_definitions(render_core_tests PRIVATE SBN_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")

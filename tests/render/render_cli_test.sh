@@ -30,8 +30,14 @@ check "sbn-render writes the EXR" test -s "$dir/a.exr"
 check "sbn-render writes the PNG" test -s "$dir/a.png"
 check "sbn-render prints one line" test "$(wc -l <"$dir/out")" -eq 1
 check "summary names the table" grep -q "fibonacci_0032 (const array, N=32) 24x20" "$dir/out"
-check "summary names the specialisation" grep -q "occlusion on, textures on" "$dir/out"
+check "summary names the specialisation" grep -q "front-face occlusion on, textures on" "$dir/out"
 check "PNG signature" test "$(head -c 4 "$dir/a.png" | tail -c 3)" = "PNG"
+
+"$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --reference-directions 512 --width 16 \
+  --height 12 --out "$dir/ref" >"$dir/out" 2>"$dir/err"
+check "sbn-render --reference exits 0 ($(cat "$dir/err"))" test $? -eq 0
+check "--reference is the environment quadrature" grep -q "reference (quadrature 2x2 sub-texels" "$dir/out"
+check "--reference writes both files" test -s "$dir/ref.exr" -a -s "$dir/ref.png"
 
 "$compare" "$dir/a.exr" "$dir/a.exr" >"$dir/cmp"; check "sbn-compare exits 0" test $? -eq 0
 check "SSIM of an image with itself is 1, RMSE 0" grep -qx "ssim 1.000000 rmse 0" "$dir/cmp"
@@ -50,9 +56,23 @@ check_error sbn-render "unknown point set" "$render" --scene "$scenes/shadows.gl
 check_error sbn-render "no sbn table with 33" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --samples 33 --out "$dir/x"
 check_error sbn-render "is required" "$render" --scene "$scenes/shadows.gltf" --out "$dir/x"
 check_error sbn-render "unknown option" "$render" --bogus
+check_error sbn-render "cannot be rotated" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --rotate --out "$dir/x"
+check_error sbn-render "need --reference" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference-directions 9 --out "$dir/x"
 check_error sbn-render "drop --samples" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --samples 32 --out "$dir/x"
 check_error sbn-render "cannot write" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --width 16 --height 16 --out "$dir/no/such/dir/x"
 check "no output left by failed runs" test ! -e "$dir/x.exr"
+# Outputs are checked before rendering (a 256 x 256 reference takes about a minute): a prefix
+# naming no file, a missing directory, a PNG target that is a directory. Nothing is left.
+mkdir -p "$dir/outs/y.png"
+check_error sbn-render "names no file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --out ""
+check_error sbn-render "names no file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --out "$dir/outs/"
+check_error sbn-render "it is a directory" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --out "$dir/outs/y"
+start=$(date +%s)
+check_error sbn-render "cannot write" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference \
+  --width 2048 --height 2048 --out "$dir/no/such/dir/x"
+check "an unwritable --out fails before the render" test $(( $(date +%s) - start )) -lt 10
+check "nothing left in the output directory" test "$(find "$dir/outs" -type f | wc -l)" -eq 0
+check "no hidden outputs" test ! -e "$dir/outs/.exr" -a ! -e "$dir/outs/.png" -a ! -e ".exr"
 
 check_error sbn-compare "cannot open file" "$compare" "$dir/a.exr" "$dir/none.exr"
 check_error sbn-compare "not an OpenEXR file" "$compare" "$dir/a.exr" "$dir/bad.exr"

@@ -10,6 +10,7 @@
 
 #include "render/bvh.h"
 #include "render/renderer.h"
+#include "render/reference.h"
 #include "render/sky.h"
 #include "render/variants.h"
 #include "render/render_fixtures.h"
@@ -80,7 +81,7 @@ TEST_F(Render, SphereUnderConstantEnvironmentIntegratesToTheAnalyticValue) {
   } cases[] = {{"fibonacci", 8192, 1e-3, 3e-3}, {"sbn", 64, 0.01, 0.04}, {"fibonacci", 64, 0.01, 0.04}};
   for (const Case& c : cases) {
     RenderResult res = r.render(find_variant(c.set, c.n), o);
-    EXPECT_FALSE(res.features.occlusion);
+    EXPECT_FALSE(res.features.front_occlusion);
     double sum = 0.0, worst = 0.0;
     size_t hits = 0;
     for (size_t p = 0; p < mask.size(); ++p)
@@ -102,8 +103,9 @@ TEST_F(Render, SphereUnderConstantEnvironmentIntegratesToTheAnalyticValue) {
   }
 }
 
-// A single convex object cannot shadow itself: the scene's pipeline traces no visibility
-// ray and fetches no texture, and renders what the full pipeline renders.
+// A single convex object seen from outside cannot shadow itself: the scene's pipeline
+// traces no visibility ray and fetches no texture, and renders what the full pipeline
+// renders, bit for bit.
 TEST_F(Render, ConvexSceneGetsPipelineWithoutVisibilityRaysAndTheSameImage) {
   Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.7f, 24, 12);
   Renderer r(device(), s, small_sky());
@@ -112,15 +114,111 @@ TEST_F(Render, ConvexSceneGetsPipelineWithoutVisibilityRaysAndTheSameImage) {
   o.camera = looking_at_origin(3.5f);
   const TableVariant& v = find_variant("sbn", 64);
   RenderResult spec = r.render(v, o);
-  EXPECT_FALSE(spec.features.occlusion);
+  EXPECT_FALSE(spec.features.front_occlusion);
   EXPECT_FALSE(spec.features.textures);
   EXPECT_EQ(spec.visibility_rays, 0u);
   EXPECT_EQ(spec.texture_fetches, 0u);
   o.features = full_features(r.bvh());
   RenderResult full = r.render(v, o);
-  EXPECT_TRUE(full.features.occlusion);
+  EXPECT_TRUE(full.features.front_occlusion);
   EXPECT_GT(full.visibility_rays, 10000u);
-  EXPECT_LE(max_difference(spec.image, full.image), 1e-6);
+  EXPECT_EQ(spec.image.data, full.image.data);
+}
+
+// Open surfaces, whose insides are seen from the back and shadow themselves: from every
+// camera the specialised pipeline gives the full pipeline's image bit for bit. Where the
+// inside is in view it traces rays (the rule before issue 10 traced none and lost the
+// bowl's shadow on its own wall), and fewer than the full pipeline where outsides are.
+TEST_F(Render, OpenSurfacesRenderBitForBitAsTheFullPipeline) {
+  struct View {
+    const char* what;
+    glm::vec3 eye, at;
+    bool sees_inside, sees_outside;
+  };
+  struct Case {
+    const char* name;
+    Scene scene;
+    std::vector<View> views;
+    bool convex;
+  } cases[] = {
+      {"bowl",
+       bowl_scene(),
+       {{"above the rim, looking in", {0.3f, 1.6f, 0.5f}, {0, -0.5f, 0}, true, false},
+        {"beside, looking at the rim", {2.8f, 0.6f, 0.4f}, {0, -0.3f, 0}, true, true},
+        {"below, outside", {0.8f, -3.0f, 1.0f}, {0, -0.5f, 0}, false, true},
+        {"inside", {0.1f, -0.4f, 0.2f}, {0, -1, 0}, true, false}},
+       true},
+      {"cylinder without caps",
+       open_cylinder_scene(),
+       {{"above, looking in", {0.8f, 3.0f, 1.2f}, {0, 0.3f, 0}, true, true},
+        {"beside", {3.5f, 0.5f, 0.5f}, {0, 0.5f, 0}, false, true},
+        {"inside", {0.2f, 0.5f, 0.1f}, {1, 0.3f, 0}, true, false}},
+       true},
+      {"two facing quads",
+       facing_quads_scene(),
+       {{"between them", {0.0f, 0.5f, 2.5f}, {0, 0.5f, 0}, true, true},
+        {"above", {0.5f, 3.0f, 1.5f}, {0, 0.5f, 0}, true, true}},
+       false},
+  };
+  const TableVariant& v = find_variant("sbn", 64);
+  for (const Case& c : cases) {
+    Renderer r(device(), c.scene, small_sky());
+    for (const View& view : c.views) {
+      SCOPED_TRACE(std::string(c.name) + ", " + view.what);
+      RenderOptions o;
+      o.width = o.height = 32;
+      Camera cam;
+      cam.position = view.eye;
+      cam.forward = glm::normalize(view.at - view.eye);
+      cam.up = std::abs(cam.forward.y) > 0.9f ? glm::vec3(0, 0, -1) : glm::vec3(0, 1, 0);
+      cam.yfov = 1.0f;
+      o.camera = cam;
+      RenderResult spec = r.render(v, o);
+      EXPECT_EQ(spec.features.front_occlusion, !c.convex);
+      o.features = full_features(r.bvh());
+      RenderResult full = r.render(v, o);
+      ASSERT_GT(full.visibility_rays, 0u);
+      EXPECT_EQ(spec.image.data, full.image.data);
+      if (view.sees_inside) {
+        EXPECT_GT(spec.visibility_rays, 0u);
+      }
+      if (c.convex && view.sees_outside) {
+        EXPECT_LT(spec.visibility_rays, full.visibility_rays);
+      }
+      if (c.convex && !view.sees_inside) {
+        EXPECT_EQ(spec.visibility_rays, 0u);
+      }
+    }
+  }
+}
+
+// The shader counts per pixel; the host sums in 64 bits. A plane under a table: every pixel
+// on it traces exactly the table's directions above the plane, which is checked here. (A
+// 32-bit counter wrapped at about 1030 x 1030 pixels for a reference; per pixel the count
+// is at most N, so nothing wraps.)
+TEST_F(Render, VisibilityRaysAreCountedExactly) {
+  Scene s;
+  add_ground(s, glm::scale(glm::mat4(1.0f), glm::vec3(2.0f)), s.add_material({glm::vec4(0.5f), -1}), 1.0f);
+  Renderer r(device(), s, small_sky());
+  RenderOptions o;
+  o.width = 40;
+  o.height = 30;
+  Camera cam;
+  cam.position = glm::vec3(0.2f, 2.5f, 3.0f);
+  cam.forward = glm::normalize(-cam.position);
+  o.camera = cam;
+  o.features = full_features(r.bvh());
+  for (const TableVariant* v : {&find_variant("fibonacci", 64), &find_variant("fibonacci", 8192)}) {
+    uint64_t above = 0;
+    for (uint32_t k = 0; k < v->n; ++k) above += v->xyz[3 * k + 1] > 0.0f;
+    auto mask = hit_mask(s, r.bvh(), cam, o.width, o.height);
+    uint64_t hits = std::count(mask.begin(), mask.end(), true);
+    ASSERT_GT(hits, 200u);
+    o.samples_per_dispatch = 7;  // counts accumulate over the dispatches too
+    RenderResult res = r.render(*v, o);
+    EXPECT_EQ(res.visibility_rays, hits * above) << v->name;
+    EXPECT_EQ(res.texture_fetches, 0u);
+  }
 }
 
 // No textures anywhere: the texture code is specialised away, with the same image.
@@ -135,14 +233,14 @@ TEST_F(Render, UntexturedSceneGetsPipelineWithoutTexturesAndTheSameImage) {
   o.camera = looking_at_origin(4.0f);
   const TableVariant& v = find_variant("fibonacci", 32);
   RenderResult spec = r.render(v, o);
-  EXPECT_TRUE(spec.features.occlusion);
+  EXPECT_TRUE(spec.features.front_occlusion);
   EXPECT_FALSE(spec.features.textures);
   EXPECT_GT(spec.visibility_rays, 0u);
   o.features = full_features(r.bvh());
   RenderResult full = r.render(v, o);
   EXPECT_TRUE(full.features.textures);
   EXPECT_EQ(full.visibility_rays, spec.visibility_rays);
-  EXPECT_LE(max_difference(spec.image, full.image), 1e-6);
+  EXPECT_EQ(spec.image.data, full.image.data);
 }
 
 TEST_F(Render, DemoSceneUsesOcclusionAndTextures) {
@@ -151,7 +249,7 @@ TEST_F(Render, DemoSceneUsesOcclusionAndTextures) {
   RenderOptions o;
   o.width = o.height = 24;
   RenderResult res = r.render(find_variant("sbn", 32), o);
-  EXPECT_TRUE(res.features.occlusion);
+  EXPECT_TRUE(res.features.front_occlusion);
   EXPECT_TRUE(res.features.textures);
   EXPECT_GT(res.visibility_rays, 0u);
   EXPECT_GT(res.texture_fetches, 0u);
@@ -206,6 +304,41 @@ TEST_F(Render, SplittingTheSamplesOverDispatchesOnlyRounds) {
   EXPECT_EQ(many.dispatches, 13u);
   EXPECT_LE(max_difference(one.image, many.image), 1e-5);
   EXPECT_EQ(one.visibility_rays, many.visibility_rays);
+}
+
+// The reference quadrature under a constant environment: the analytic 0.8 everywhere, and
+// the same image from two budgets (the cells split differently; the sum barely moves).
+TEST_F(Render, ReferenceQuadratureIntegratesTheAnalyticValue) {
+  Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f);
+  Image env = constant_env(1.0f);
+  Renderer r(device(), s, env);
+  RenderOptions o;
+  o.width = o.height = 40;
+  o.camera = looking_at_origin(4.0f);
+  auto mask = hit_mask(s, r.bvh(), *o.camera, o.width, o.height);
+  for (uint32_t k : {4096u, 16384u}) {
+    QuadratureParams qp;
+    qp.directions = k;
+    Quadrature q = environment_quadrature(env, qp);
+    RenderResult res = r.render(q, o);
+    double sum = 0.0, worst = 0.0;
+    size_t hits = 0;
+    for (size_t p = 0; p < mask.size(); ++p) {
+      if (!mask[p]) continue;
+      float v = res.image.data[3 * p];
+      sum += v;
+      worst = std::max(worst, std::abs(v - 0.8));
+      ++hits;
+    }
+    ASSERT_GT(hits, 300u);
+    EXPECT_NEAR(sum / double(hits), 0.8, 0.8 * 1e-3) << k;
+    EXPECT_LT(worst, 0.8 * 3e-3) << k;
+    std::printf("[ reference ] %u cells (%u directions): mean %.6f (want 0.8), max |error| %.2e\n", k, q.size(),
+                sum / double(hits), worst);
+  }
+  RenderOptions rotated = o;
+  rotated.rotate = true;
+  EXPECT_THROW(r.render(environment_quadrature(env, {}), rotated), std::invalid_argument);
 }
 
 // Every variant the build made renders the analytic sphere, and its points are the ones in

@@ -66,8 +66,8 @@ TEST(Gltf, ShippedSceneLoadsWithTransformsTextureAndCamera) {
   expect_same_scene(demo_scene(), s, 1e-5f);
   EXPECT_EQ(s.textures.size(), 1u);
   EXPECT_TRUE(s.camera.has_value());
-  Features f = scene_features(s, build_bvh(s), &s.camera->position);
-  EXPECT_TRUE(f.occlusion);
+  Features f = scene_features(s, build_bvh(s));
+  EXPECT_TRUE(f.front_occlusion);
   EXPECT_TRUE(f.textures);
 }
 
@@ -163,36 +163,50 @@ TEST(Bvh, ClosestHitMatchesBruteForce) {
   EXPECT_LT(ties, 5u);
 }
 
-TEST(Features, ConvexSceneNeedsNoOcclusion) {
+TEST(Features, ConvexSceneNeedsNoOcclusionFromFrontFaces) {
   Scene sphere = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f, 24, 12);
-  glm::vec3 eye(0, 0, 5), inside(0.1f, 0, 0);
-  Features f = scene_features(sphere, build_bvh(sphere), &eye);
-  EXPECT_FALSE(f.occlusion);
+  Features f = scene_features(sphere, build_bvh(sphere));
+  EXPECT_FALSE(f.front_occlusion);
   EXPECT_FALSE(f.textures);
-  EXPECT_TRUE(scene_features(sphere, build_bvh(sphere), &inside).occlusion);  // seen from inside
 
   Scene box;
   add_box(box, glm::mat4(1.0f), box.add_material({}));
-  EXPECT_FALSE(scene_features(box, build_bvh(box), &eye).occlusion);
+  EXPECT_FALSE(scene_features(box, build_bvh(box)).front_occlusion);
 
   Scene plane;
   add_ground(plane, glm::mat4(1.0f), plane.add_material({glm::vec4(1.0f), 0}), 1.0f);
   plane.textures.push_back(checker_texture(8, 2));
-  Features pf = scene_features(plane, build_bvh(plane), &eye);
-  EXPECT_FALSE(pf.occlusion);
+  Features pf = scene_features(plane, build_bvh(plane));
+  EXPECT_FALSE(pf.front_occlusion);
   EXPECT_TRUE(pf.textures);
+
+  // An open bowl is convex too: from outside nothing lies in front of its faces (its inside,
+  // seen from the back, is traced whatever the features say: test_render.cpp).
+  EXPECT_FALSE(scene_features(bowl_scene(), build_bvh(bowl_scene())).front_occlusion);
+}
+
+// Where float rounding or a plane-less triangle could break the proof, occlusion stays on.
+TEST(Features, SliversAndFarCoordinatesKeepOcclusion) {
+  Scene sliver = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f, 16, 8);
+  const glm::vec3 p[3] = {{0, -1, 0}, {1e-7f, -1, 0}, {0, -1, 1e-7f}}, n[3] = {{0, -1, 0}, {0, -1, 0}, {0, -1, 0}};
+  const glm::vec2 uv[3] = {};
+  sliver.add_triangle(p, n, uv, 0);
+  EXPECT_TRUE(scene_features(sliver, build_bvh(sliver)).front_occlusion);
+  Scene far = sphere_scene(glm::vec3(1e6f, 0, 0), 1.0f, 0.8f, 16, 8);
+  EXPECT_TRUE(scene_features(far, build_bvh(far)).front_occlusion);
 }
 
 TEST(Features, SeveralObjectsOrNonConvexNeedOcclusion) {
   Scene two = sphere_scene(glm::vec3(-1.5f, 0, 0), 1.0f, 0.8f, 16, 8);
   add_uv_sphere(two, glm::translate(glm::mat4(1.0f), glm::vec3(1.5f, 0, 0)), 0, 16, 8);
-  EXPECT_TRUE(scene_features(two, build_bvh(two)).occlusion);
+  EXPECT_TRUE(scene_features(two, build_bvh(two)).front_occlusion);
   Scene torus;
   add_torus(torus, glm::mat4(1.0f), torus.add_material({}), 1.0f, 0.3f, 16, 8);
-  EXPECT_TRUE(scene_features(torus, build_bvh(torus)).occlusion);
+  EXPECT_TRUE(scene_features(torus, build_bvh(torus)).front_occlusion);
   Scene sphere_on_plane = sphere_scene(glm::vec3(0, 1, 0), 1.0f, 0.8f, 16, 8);
   add_ground(sphere_on_plane, glm::scale(glm::mat4(1.0f), glm::vec3(5.0f)), 0, 1.0f);
-  EXPECT_TRUE(scene_features(sphere_on_plane, build_bvh(sphere_on_plane)).occlusion);
+  EXPECT_TRUE(scene_features(sphere_on_plane, build_bvh(sphere_on_plane)).front_occlusion);
+  EXPECT_TRUE(scene_features(facing_quads_scene(), build_bvh(facing_quads_scene())).front_occlusion);
 }
 
 }  // namespace
