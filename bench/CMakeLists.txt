@@ -81,3 +81,7 @@ add_executable(sbn-accuracy-cost accuracy_cost.cpp)
 target_link_libraries(sbn-accuracy-cost PRIVATE sbn_cli sbn_simulation sbn_metrics sbn_util)
 add_test(NAME sbn_accuracy_cost_smoke COMMAND sbn-accuracy-cost --sizes 48 --max-iterations 50)
 set_tests_properties(sbn_accuracy_cost_smoke PROPERTIES ENVIRONMENT "${SBN_BENCH_TEST_ENV}")
+
+# The rendering statistics (bench/render_study.sh, docs/rendering-study.md).
+add_executable(sbn-render-study render_study.cpp)
+target_link_libraries(sbn-render-study PRIVATE sbn_render sbn_cli)

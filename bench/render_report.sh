@@ -1,21 +1,22 @@
 #!/usr/bin/env bash
 # Redoes the paper's Figures 1 and 7 (Wong & Wong 2018): the shipped scene under the
 # project's sky, lit with 32 and 64 directions of SBN, spherical Fibonacci, Hammersley and
-# random (plus Sobol and LP), each compared with the 8192-direction reference by SSIM (on
-# the tone-mapped luma) and RMSE (linear). Writes the tables between the render-report
+# random (plus Sobol and LP), each compared with the reference (the environment quadrature,
+# sbn-render --reference) by SSIM (on the tone-mapped luma) and RMSE (linear). Writes the tables between the render-report
 # markers of docs/rendering.md and the side-by-side figures into docs/rendering/.
 #
 #   bash bench/render_report.sh            # after building (cmake ... && ninja -C build)
 #
 # Environment: BUILD (default build), RES (image side, default 256), SEEDS (global
-# rotations per set and size, default 8), REF_CHECK (1: also render a rotated reference
-# to measure the reference's own error, default 1), WORK (scratch, default BUILD/render_report).
+# rotations per set and size, default 8), REF_CHECK (1: also render the check reference, 4x the
+# directions and 4 x 4 sub-texels, to measure the reference's own error; about 4x the
+# reference's time; default 0), WORK (scratch, default BUILD/render_report).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$root/build}
 res=${RES:-256}
 seeds=${SEEDS:-8}
-ref_check=${REF_CHECK:-1}
+ref_check=${REF_CHECK:-0}
 work=${WORK:-$build/render_report}
 render=$build/src/sbn-render
 compare=$build/src/sbn-compare
@@ -34,7 +35,7 @@ env=$work/sky.exr
 "$sky" --out "$env"  # the defaults: the same map the build writes to build/scenes/sky.exr
 R=("$render" --scene "$scene" --env "$env" --width "$res" --height "$res")
 
-echo "render_report: reference (8192 spherical Fibonacci directions, ${res}x${res})"
+echo "render_report: reference (environment quadrature, ${res}x${res})"
 ref_line=$("${R[@]}" --reference --out "$work/ref")
 echo "  $ref_line"
 device=$(echo "$ref_line" | sed -n 's/.*camera [a-z ]*; \(.*\): [0-9.]* s in .*/\1/p')
@@ -76,10 +77,9 @@ done
 
 ref_note=""
 if [ "$ref_check" = 1 ]; then
-  # Same directions rotated as a whole: how far the reference itself is from the integral.
-  "$render" --scene "$scene" --env "$env" --width "$res" --height "$res" --samples 8192 --set fibonacci \
-    --global-rotation --seed 1 --out "$work/ref_rotated" >/dev/null
-  ref_note=$(cmp "$work/ref_rotated.exr")
+  # A finer quadrature: how far the reference itself is from the integral.
+  "${R[@]}" --reference --reference-directions 65536 --reference-subsamples 4 --out "$work/ref_check" >/dev/null
+  ref_note=$(cmp "$work/ref_check.exr")
 fi
 
 name() {
@@ -106,8 +106,8 @@ elapsed=$(( $(date +%s) - start ))
 table=$work/table.md
 {
   echo "Written by \`bash bench/render_report.sh\` (RES=$res, SEEDS=$seeds): ${res}x${res} pixels, scene"
-  echo "\`scenes/shadows.gltf\`, environment \`sbn-sky\` defaults, reference 8192 spherical Fibonacci"
-  echo "directions (${ref_time} s). Device: $device. Whole report: ${elapsed} s."
+  echo "\`scenes/shadows.gltf\`, environment \`sbn-sky\` defaults, reference \`sbn-render --reference\`"
+  echo "(16384-direction environment quadrature, ${ref_time} s). Device: $device. Whole report: ${elapsed} s."
   echo
   echo "**The paper's setup** (each set as stored, the same directions for every pixel):"
   echo
@@ -135,7 +135,7 @@ table=$work/table.md
   done
   echo
   if [ -n "$ref_note" ]; then
-    echo "The reference against itself rotated (8192 directions, \`--global-rotation --seed 1\`):"
+    echo "The reference against the check reference (65536 directions, 4 x 4 sub-texels):"
     echo "SSIM $(echo $ref_note | awk '{printf "%.4f, RMSE %.4f", $1, $2}')."
     echo
   fi

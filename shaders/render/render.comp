@@ -42,8 +42,10 @@ layout(std430, binding = 6) readonly buffer Env { vec4 env_texels[]; };       //
 layout(std430, binding = 7) RT_BUFFER_DECL;  // the .bin payload of the table
 #endif
 // Per pixel, accumulated over the dispatches like the pixels: (visibility rays, texture
-// fetches). The host sums them in 64 bits; one pixel's count is at most N.
-layout(std430, binding = 8) buffer Counts { uvec2 counts[]; };
+// fetches, the most loop iterations one dispatch ran, 0). The host sums the first two in 64
+// bits (one pixel's count is at most N) and checks the third: lavapipe ends every loop of an
+// invocation once all its loops together have run 65535 iterations, silently.
+layout(std430, binding = 8) buffer Counts { uvec4 counts[]; };
 layout(std430, binding = 9) readonly buffer Quadrature { vec4 quad[]; };  // WEIGHTED: (w_k, 0), (W_k rgb, 0)
 
 #include "render_common.glsl"
@@ -85,7 +87,7 @@ vec3 safe_inverse(vec3 d) {
 }
 
 // Closest hit along o + t d, t in (0, t_max): returns the triangle or kNone.
-uint closest_hit(vec3 o, vec3 d, float t_max, out float t_hit, out vec2 bc_hit) {
+uint closest_hit(vec3 o, vec3 d, float t_max, out float t_hit, out vec2 bc_hit, inout uint iterations) {
   vec3 inv = safe_inverse(d);
   uint stack[STACK_SIZE];
   uint sp = 0u;
@@ -95,10 +97,12 @@ uint closest_hit(vec3 o, vec3 d, float t_max, out float t_hit, out vec2 bc_hit) 
   uint node = 0u;
   if (box_entry(0u, o, inv, t_hit) < 0.0) return kNone;
   while (true) {
+    ++iterations;
     uint index = floatBitsToUint(nodes[2u * node].w), count = floatBitsToUint(nodes[2u * node + 1u].w);
     bool descend = false;
     if (count > 0u) {
       for (uint k = 0u; k < count; ++k) {
+        ++iterations;
         vec2 bc;
         float t = triangle_hit(index + k, o, d, 0.0, t_hit, bc);
         if (t > 0.0) {
@@ -123,6 +127,7 @@ uint closest_hit(vec3 o, vec3 d, float t_max, out float t_hit, out vec2 bc_hit) 
     // Pop the next subtree that can still hold a closer hit.
     bool next = false;
     while (sp > 0u && !next) {
+      ++iterations;
       node = stack[--sp];
       next = box_entry(node, o, inv, t_hit) >= 0.0;
     }
@@ -132,7 +137,7 @@ uint closest_hit(vec3 o, vec3 d, float t_max, out float t_hit, out vec2 bc_hit) 
 }
 
 // Any hit along o + t d, t > 0: the visibility test.
-bool occluded(vec3 o, vec3 d) {
+bool occluded(vec3 o, vec3 d, inout uint iterations) {
   vec3 inv = safe_inverse(d);
   const float far = 3.0e38;
   uint stack[STACK_SIZE];
@@ -140,9 +145,11 @@ bool occluded(vec3 o, vec3 d) {
   uint node = 0u;
   if (box_entry(0u, o, inv, far) < 0.0) return false;
   while (true) {
+    ++iterations;
     uint index = floatBitsToUint(nodes[2u * node].w), count = floatBitsToUint(nodes[2u * node + 1u].w);
     if (count > 0u) {
       for (uint k = 0u; k < count; ++k) {
+        ++iterations;
         vec2 bc;
         if (triangle_hit(index + k, o, d, 0.0, far, bc) > 0.0) return true;
       }
@@ -198,7 +205,8 @@ void main() {
   vec3 eye = pc.eye.xyz;
   float t;
   vec2 bc;
-  uint tri = closest_hit(eye, dir, 3.0e38, t, bc);
+  uint iterations = 0u;
+  uint tri = closest_hit(eye, dir, 3.0e38, t, bc, iterations);
 
   vec3 L = vec3(0.0);
   float alpha = 0.0;
@@ -235,6 +243,7 @@ void main() {
     if (ROTATE) R = random_rotation((pc.range.w & 2u) != 0u ? 0xffffffffu : pixel, pc.range.z);
     vec3 sum = vec3(0.0);
     for (uint k = pc.range.x; k < pc.range.y; ++k) {
+      ++iterations;
       vec3 w = WEIGHTED ? quad[2u * k].xyz : RT_POINT(k);
       if (ROTATE) w = R * w;
       float c = dot(n, w);
@@ -242,7 +251,7 @@ void main() {
       if (c <= 0.0 || dot(ng, w) <= 0.0) continue;
       if (trace) {
         ++visibility_rays;
-        if (occluded(origin, w)) continue;
+        if (occluded(origin, w, iterations)) continue;
       }
       sum += (WEIGHTED ? quad[2u * k + 1u].rgb * pc.forward.w : env(w)) * c;
     }
@@ -251,5 +260,6 @@ void main() {
   }
   vec4 previous = first ? vec4(0.0) : pixels[pixel];
   pixels[pixel] = vec4(previous.rgb + L, alpha);
-  counts[pixel] = (first ? uvec2(0u) : counts[pixel]) + uvec2(visibility_rays, fetches);
+  uvec4 c = first ? uvec4(0u) : counts[pixel];
+  counts[pixel] = uvec4(c.xy + uvec2(visibility_rays, fetches), max(c.z, iterations), 0u);
 }

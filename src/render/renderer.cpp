@@ -17,6 +17,10 @@ namespace {
 
 constexpr uint32_t kBindings = 10;
 constexpr uint32_t kTile = 8;  // 8 x 8 pixels per workgroup (local_size_x = 64)
+constexpr uint32_t kMaxChunk = 64;  // directions per dispatch by default
+// Loop iterations one invocation may run in one dispatch. lavapipe's limit, 65535, counts
+// a SIMD group's iterations (the union of its lanes'), so stay well below it.
+constexpr uint32_t kMaxIterations = 16384;
 
 struct Push {
   float eye[4], forward[4], right[4], up[4];
@@ -52,9 +56,8 @@ Renderer::Renderer(const Device& device, const Scene& scene, const Image& enviro
   bvh_ = build_bvh(scene_);
   Bounds b = scene_bounds(scene_);
   ray_offset_ = 1e-4f * std::max(glm::length(b.hi - b.lo), 1e-20f);
-  env_width_ = environment.width;
-  env_height_ = environment.height;
   buffers_ = std::make_unique<Buffers>();
+  set_environment(environment);
 
   buffers_->nodes = upload(device, bvh_.nodes.data(), bvh_.nodes.size() * sizeof(BvhNode));
   const size_t tris = scene_.triangle_count();
@@ -96,11 +99,18 @@ Renderer::Renderer(const Device& device, const Scene& scene, const Image& enviro
   buffers_->materials = upload(device, mats.data(), mats.size() * sizeof(glm::vec4));
   buffers_->texels = upload(device, texels.data(), texels.size() * 4);
 
+}
+
+void Renderer::set_environment(const Image& environment) {
+  if (environment.width == 0 || environment.height == 0 || environment.channels != 3)
+    throw std::invalid_argument("the environment map is empty");
+  env_width_ = environment.width;
+  env_height_ = environment.height;
   std::vector<glm::vec4> env(size_t(env_width_) * env_height_);
   for (size_t i = 0; i < env.size(); ++i)
     env[i] = glm::vec4(std::max(0.0f, environment.data[3 * i]), std::max(0.0f, environment.data[3 * i + 1]),
                        std::max(0.0f, environment.data[3 * i + 2]), 0.0f);
-  buffers_->env = upload(device, env.data(), env.size() * sizeof(glm::vec4));
+  buffers_->env = upload(device_, env.data(), env.size() * sizeof(glm::vec4));
 }
 
 Renderer::~Renderer() = default;
@@ -147,12 +157,14 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
 
   const size_t pixels = size_t(o.width) * o.height;
   Buffer out(device_, pixels * 16);
-  Buffer counts(device_, pixels * 8);  // (visibility rays, texture fetches) per pixel
+  Buffer counts(device_, pixels * 16);  // (visibility rays, texture fetches, loop iterations, 0) per pixel
 
   // Specialization constant ids 0..4 of render.comp.
   std::vector<uint32_t> spec = {f.front_occlusion ? 1u : 0u, f.textures ? 1u : 0u, o.rotate ? 1u : 0u,
                                 std::max(2u, f.stack_size), weighted ? 1u : 0u};
-  ComputePipeline pipeline(device_, spirv, spirv_bytes, kBindings, sizeof(Push), spec);
+  auto& cached = pipelines_[{spirv, spec}];
+  if (!cached) cached = std::make_unique<ComputePipeline>(device_, spirv, spirv_bytes, kBindings, sizeof(Push), spec);
+  ComputePipeline& pipeline = *cached;
   pipeline.bind({&out, buffers_->nodes.get(), buffers_->tris.get(), buffers_->attrs.get(), buffers_->materials.get(),
                  buffers_->texels.get(), buffers_->env.get(), &table_buffer, &counts, &quadrature});
 
@@ -173,7 +185,9 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
   push.range[2] = o.seed;
 
   uint32_t chunk = o.samples_per_dispatch;
-  if (chunk == 0) chunk = uint32_t(std::clamp<size_t>((size_t(1) << 24) / pixels, 1, std::max(n, 1u)));
+  // Few directions per dispatch: lavapipe silently ends an invocation's loops after 65535
+  // iterations in all (traversal steps included), which 4096 directions at 64 x 64 exceeded.
+  if (chunk == 0) chunk = uint32_t(std::clamp<size_t>((size_t(1) << 24) / pixels, 1, std::min(std::max(n, 1u), kMaxChunk)));
   const uint32_t groups = ((o.width + kTile - 1) / kTile) * ((o.height + kTile - 1) / kTile);
   Commands cmd(device_);
   Timestamps ts(device_, 2);
@@ -192,10 +206,16 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
     if (n == 0) break;
   }
   const uint32_t* count = counts.as<uint32_t>();
+  uint32_t most = 0;
   for (size_t i = 0; i < pixels; ++i) {
-    result.visibility_rays += count[2 * i];
-    result.texture_fetches += count[2 * i + 1];
+    result.visibility_rays += count[4 * i];
+    result.texture_fetches += count[4 * i + 1];
+    most = std::max(most, count[4 * i + 2]);
   }
+  result.max_loop_iterations = most;
+  if (most > kMaxIterations)
+    throw std::runtime_error("a pixel ran " + std::to_string(most) + " loop iterations in one dispatch (lavapipe ends loops at 65535 "
+                             "per SIMD group); use fewer samples per dispatch (" + std::to_string(chunk) + " now)");
   result.image = Image(o.width, o.height, 3);
   const float* px = out.as<float>();
   for (size_t i = 0; i < pixels; ++i)

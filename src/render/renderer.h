@@ -3,10 +3,14 @@
 // an environment map once, then renders with any table variant. One compute invocation
 // per pixel; the N directions are split over several dispatches when there are many.
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "device/buffer.h"
+#include "device/compute_pipeline.h"
 #include "device/device.h"
 #include "render/bvh.h"
 #include "render/features.h"
@@ -23,7 +27,7 @@ struct RenderOptions {
   bool global_rotation = false; // with rotate: one random rotation for the whole image
   uint32_t seed = 1;            // rotation seed (same seed, same image)
   float env_intensity = 1.0f;   // scales the environment
-  uint32_t samples_per_dispatch = 0;    // 0: about 2^24 / pixels, at least 1
+  uint32_t samples_per_dispatch = 0;    // 0: about 2^24 / pixels, 1..64
   std::optional<Features> features;     // default: scene_features (tests force full_features)
   std::optional<Camera> camera;         // default: the scene's, else frame_scene
 };
@@ -36,6 +40,7 @@ struct RenderResult {
   uint32_t dispatches = 0;
   // Counted by the shader per pixel (each at most N) and summed here in 64 bits.
   uint64_t visibility_rays = 0, texture_fetches = 0;
+  uint32_t max_loop_iterations = 0;  // the most one pixel's invocation ran in one dispatch
 };
 
 class Renderer {
@@ -50,6 +55,8 @@ class Renderer {
   // The reference: the weighted directions of an environment quadrature (reference.h),
   // built from the same map this renderer was given. No rotation (throws).
   RenderResult render(const Quadrature& quadrature, const RenderOptions& options);
+  // Replaces the environment map (the scene, BVH and compiled pipelines stay).
+  void set_environment(const Image& environment);
   const Bvh& bvh() const { return bvh_; }
   // The features of the scene (what render() uses by default).
   Features features() const;
@@ -65,6 +72,9 @@ class Renderer {
   float ray_offset_;
   uint32_t env_width_, env_height_;
   std::unique_ptr<Buffers> buffers_;
+  // Pipelines by (module, specialization): compiling one costs lavapipe seconds, a
+  // dispatch at 64 x 64 milliseconds, and statistics render thousands of images.
+  std::map<std::pair<const uint32_t*, std::vector<uint32_t>>, std::unique_ptr<ComputePipeline>> pipelines_;
 };
 
 }  // namespace sbn::render

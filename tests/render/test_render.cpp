@@ -258,8 +258,13 @@ TEST_F(Render, DemoSceneUsesOcclusionAndTextures) {
 
 // The same table through the const array and through the storage buffer.
 TEST_F(Render, StorageBufferPathMatchesConstArrayPath) {
-  const TableVariant& a = find_variant("fibonacci", 32);
-  const TableVariant& b = find_variant("fibonacci", 32, true);
+  // The forced-buffer variant is built for the first of SBN_RENDER_SIZES.
+  uint32_t n = 0;
+  for (const TableVariant& v : table_variants())
+    if (std::string(v.name).find("_buffer") != std::string::npos) n = v.n;
+  ASSERT_GT(n, 0u);
+  const TableVariant& a = find_variant("fibonacci", n);
+  const TableVariant& b = find_variant("fibonacci", n, true);
   EXPECT_FALSE(a.in_buffer);
   EXPECT_TRUE(b.in_buffer);
   EXPECT_TRUE(find_variant("fibonacci", 8192).in_buffer);
@@ -339,6 +344,22 @@ TEST_F(Render, ReferenceQuadratureIntegratesTheAnalyticValue) {
   RenderOptions rotated = o;
   rotated.rotate = true;
   EXPECT_THROW(r.render(environment_quadrature(env, {}), rotated), std::invalid_argument);
+}
+
+// lavapipe ends all loops of an invocation after 65535 iterations in total, silently: with
+// 4096 directions per dispatch a 64 x 64 image lost directions on 10% of its pixels. The
+// renderer keeps dispatches small and refuses a dispatch that comes near the limit.
+TEST_F(Render, DispatchesStayBelowTheDriversLoopLimit) {
+  Scene s = demo_scene();
+  Renderer r(device(), s, small_sky());
+  RenderOptions o;
+  o.width = o.height = 16;
+  const TableVariant& v = find_variant("fibonacci", 8192);
+  RenderResult res = r.render(v, o);
+  EXPECT_GT(res.max_loop_iterations, 64u);
+  EXPECT_LT(res.max_loop_iterations, 16384u);
+  o.samples_per_dispatch = 4096;
+  EXPECT_THROW(r.render(v, o), std::runtime_error);
 }
 
 // Every variant the build made renders the analytic sphere, and its points are the ones in

@@ -1,0 +1,145 @@
+// sbn-render-study: the statistics of bench/render_study.sh in one process. For one scene
+// and each environment map it renders the reference (the environment quadrature) and a
+// finer check reference (to measure the reference's own error), then every set and size
+// as stored, under R random global rotations, and under R per-pixel rotation seeds, and
+// appends one CSV row per image: its SSIM and RMSE against the reference. The scene and
+// BVH are uploaded once and the pipelines compiled once for all maps, which is what makes
+// thousands of images affordable.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/args.h"
+#include "cli/device_options.h"
+#include "render/gltf.h"
+#include "render/reference.h"
+#include "render/renderer.h"
+#include "render/ssim.h"
+#include "render/variants.h"
+
+namespace {
+
+const char* kHelp =
+    "usage: sbn-render-study --scene S --env A.exr,B.exr,... --out results.csv [options]\n"
+    "\n"
+    "  --sets A,B,...            default sbn,fibonacci,hammersley,sobol,lp,random\n"
+    "  --sizes 16,32,...         default 16,32,64,128,256 (each must be built: sbn-render --list-tables)\n"
+    "  --rotations R             global rotations and per-pixel seeds per case (default 16)\n"
+    "  --width W --height H      default 64 x 64\n"
+    "  --reference-directions K  default 16384; the check reference has 4 K and 4 x 4 sub-texels\n"
+    "  --exposure X              tone mapping for SSIM (default 1)\n"
+    "Appends rows scene,env,regime,set,n,rotation,ssim,rmse,seconds (regime: stored, global,\n"
+    "pixel, or reference-check) to the CSV, with a header if the file is new.\n";
+
+std::vector<std::string> split(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::string base_name(const std::string& path) {
+  auto slash = path.rfind('/');
+  std::string b = slash == std::string::npos ? path : path.substr(slash + 1);
+  auto dot = b.rfind('.');
+  return dot == std::string::npos ? b : b.substr(0, dot);
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+int study(int argc, char** argv) {
+  using namespace sbn;
+  using namespace sbn::render;
+  std::set<std::string> options = {"scene", "env", "out", "sets", "sizes", "rotations",
+                                   "width", "height", "reference-directions", "exposure"};
+  std::set<std::string> flags = {"help"};
+  add_device_options(options, flags);
+  Args args(argc, argv, options, flags);
+  if (answered_help_or_devices(args, kHelp)) return 0;
+  for (const char* required : {"scene", "env", "out"})
+    if (!args.has(required)) throw UsageError(std::string("--") + required + " is required (see --help)");
+  const std::vector<std::string> sets = split(args.get("sets", "sbn,fibonacci,hammersley,sobol,lp,random"));
+  std::vector<uint32_t> sizes;
+  for (const std::string& s : split(args.get("sizes", "16,32,64,128,256"))) sizes.push_back(uint32_t(std::stoul(s)));
+  std::vector<const TableVariant*> variants;
+  for (const std::string& set : sets)
+    for (uint32_t n : sizes) variants.push_back(&find_variant(set, n));  // unknown ones fail before rendering
+  const uint32_t rotations = uint32_t(args.integer("rotations", 16, 1, 100000));
+  RenderOptions base;
+  base.width = uint32_t(args.integer("width", 64, 16, 4096));
+  base.height = uint32_t(args.integer("height", 64, 16, 4096));
+  QuadratureParams qp, check;
+  qp.directions = uint32_t(args.integer("reference-directions", 16384, 1, 1u << 22));
+  check.directions = 4 * qp.directions;
+  check.subsamples = 4;
+  const float exposure = float(args.number("exposure", 1.0, 0.0, 1e6));
+  const std::string scene_path = args.get("scene", "");
+  const std::string scene_name = base_name(scene_path);
+  Scene scene = load_gltf(scene_path);
+  std::vector<std::pair<std::string, Image>> envs;
+  for (const std::string& e : split(args.get("env", ""))) envs.emplace_back(base_name(e), read_exr(e));
+  if (envs.empty()) throw UsageError("--env names no file");
+  const std::string out_path = args.get("out", "");
+  const bool fresh = !std::ifstream(out_path).good();
+  std::ofstream out(out_path, std::ios::app);
+  if (!out) throw std::runtime_error("cannot write " + out_path);
+  if (fresh) out << "scene,env,regime,set,n,rotation,ssim,rmse,seconds\n";
+  DeviceSession session = open_device(args);
+  Renderer renderer(*session.device, scene, envs.front().second);
+  std::string env_name;
+
+  auto row = [&](const char* regime, const std::string& set, uint32_t n, uint32_t rotation, const Comparison& c,
+                 double seconds) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%s,%s,%s,%s,%u,%u,%.6f,%.6g,%.4f\n", scene_name.c_str(), env_name.c_str(), regime,
+                  set.c_str(), n, rotation, c.ssim, c.rmse, seconds);
+    out << line;
+    out.flush();
+  };
+
+  // One image against the reference: its row, with the time it took to render.
+  auto measure = [&](const char* regime, const TableVariant& v, const RenderOptions& o, uint32_t rotation,
+                     const Image& reference) {
+    auto t0 = std::chrono::steady_clock::now();
+    Image image = renderer.render(v, o).image;
+    const double seconds = seconds_since(t0);
+    row(regime, v.set, v.n, rotation, compare(image, reference, exposure), seconds);
+  };
+  for (const auto& [name, env] : envs) {
+    env_name = name;
+    renderer.set_environment(env);
+    auto t0 = std::chrono::steady_clock::now();
+    Image reference = renderer.render(environment_quadrature(env, qp), base).image;
+    const double reference_seconds = seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    Image fine = renderer.render(environment_quadrature(env, check), base).image;
+    row("reference-check", "reference", qp.directions, 0, compare(reference, fine, exposure), reference_seconds);
+    std::fprintf(stderr, "sbn-render-study: %s / %s: reference %.1f s, check %.1f s\n", scene_name.c_str(),
+                 env_name.c_str(), reference_seconds, seconds_since(t0));
+    for (const TableVariant* v : variants) {
+      RenderOptions o = base;
+      measure("stored", *v, o, 0, reference);
+      o.rotate = true;
+      for (uint32_t r = 1; r <= rotations; ++r) {
+        o.seed = r;
+        o.global_rotation = true;
+        measure("global", *v, o, r, reference);
+        o.global_rotation = false;
+        measure("pixel", *v, o, r, reference);
+      }
+    }
+    std::fprintf(stderr, "sbn-render-study: %s / %s done\n", scene_name.c_str(), env_name.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return sbn::run_tool("sbn-render-study", study, argc, argv); }
