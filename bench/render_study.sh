@@ -56,7 +56,7 @@ fetch assimp-testmodels
 hdri=$work/pkg/blender-data/usr/share/blender/datafiles/studiolights/world
 models=$work/pkg/assimp-testmodels/usr/share/assimp/models/glTF2
 [ -f "$work/sky12.exr" ] || "$sky" --out "$work/sky12.exr"
-[ -f "$work/sky027.exr" ] || "$sky" --width 2048 --height 1024 --sun-radius 0.27 --out "$work/sky027.exr"
+[ -f "$work/sky027.exr" ] || "$sky" --width 2048 --height 1024 --sun-radius 0.27 --float --out "$work/sky027.exr"  # half overflows
 
 scenes_full="$root/scenes/shadows.gltf $models/2CylinderEngine-glTF-Binary/2CylinderEngine.glb $models/ClearCoat-glTF/ClearCoatTest.gltf"
 envs_full="$work/sky12.exr $work/sky027.exr $hdri/forest.exr $hdri/city.exr $hdri/courtyard.exr $hdri/sunrise.exr"
