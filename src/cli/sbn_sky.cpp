@@ -44,7 +44,12 @@ int run(int argc, char** argv) {
   p.sun_irradiance = args.number("sun-irradiance", p.sun_irradiance, 0.0, 1e6);
   p.sky_brightness = args.number("sky", p.sky_brightness, 0.0, 1e6);
   p.ground_brightness = args.number("ground", p.ground_brightness, 0.0, 1e6);
-  sbn::render::write_exr(sbn::render::procedural_sky(p), args.get("out", ""), !args.has("float"));
+  sbn::render::Image sky = sbn::render::procedural_sky(p);
+  // A small sun's radiance overflows half floats (65504) into infinity, which readers reject.
+  if (!args.has("float"))
+    for (float v : sky.data)
+      if (v > 65504.0f) throw sbn::UsageError("the sun's radiance (" + std::to_string(v) + ") does not fit half floats; add --float");
+  sbn::render::write_exr(sky, args.get("out", ""), !args.has("float"));
   return 0;
 }
 

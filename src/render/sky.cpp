@@ -66,6 +66,8 @@ Image procedural_sky(const SkyParams& p) {
       }
     }
   // Scale the disc so its texels deliver sun_irradiance (luminance-weighted colour ~ 0.94).
+  if (p.sun_irradiance > 0.0 && !(disc_irradiance > 0.0))
+    throw std::invalid_argument("the sun disc covers no texel centre at this size; make the map larger");
   double scale = disc_irradiance > 0.0 ? p.sun_irradiance / disc_irradiance : 0.0;
   for (size_t i = 0; i < sky.data.size(); ++i) sky.data[i] += float(scale * disc.data[i]);
   return sky;

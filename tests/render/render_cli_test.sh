@@ -80,5 +80,8 @@ check_error sbn-compare "differ in size" "$compare" "$dir/a.exr" "$dir/sky.exr"
 check_error sbn-compare "needs two images" "$compare" "$dir/a.exr"
 check_error sbn-sky "out of range" "$sky" --sun-radius 90 --out "$dir/s.exr"
 check_error sbn-sky "is required" "$sky"
+check_error sbn-sky "add --float" "$sky" --width 2048 --height 1024 --sun-radius 0.27 --out "$dir/s.exr"
+check "no half-float sky with an infinite sun" test ! -e "$dir/s.exr"
+check_error sbn-sky "covers no texel" "$sky" --width 256 --height 128 --sun-radius 0.27 --out "$dir/s.exr"
 
 exit $fail
