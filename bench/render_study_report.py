@@ -223,6 +223,50 @@ def main():
               f"{tally['ssim'][2]} | {wins['ssim'][0]} of {wins['ssim'][1]} |")
         P("")
 
+        # The same tally per environment: the sun-size regime (sky12 against sky027) and each HDRI.
+        P("Per environment (RMSE; better / tie / worse over scenes x N):")
+        P("")
+        P("| environment | " + " | ".join(NAMES[p] for p in sets if p != "sbn") + " |")
+        P("|---|" + "---|" * (len(sets) - 1))
+        for env in envs:
+            cells = []
+            for peer in sets:
+                if peer == "sbn":
+                    continue
+                t = [0, 0, 0]
+                for scene in scenes:
+                    for n in sizes:
+                        a, b = by.get((scene, env, regime, "sbn", n)), by.get((scene, env, regime, peer, n))
+                        if not a or not b:
+                            continue
+                        common = sorted(set(a) & set(b))
+                        m, e = ci95([a[r][0] - b[r][0] for r in common])
+                        t[0 if m + e < 0 else 2 if m - e > 0 else 1] += 1
+                cells.append(f"{t[0]} / {t[1]} / {t[2]}")
+            P(f"| {env} | " + " | ".join(cells) + " |")
+        P("")
+        # Per N (pooled over scenes and environments): where along N SBN wins or loses.
+        P("Per N (RMSE; better / tie / worse over scenes x environments):")
+        P("")
+        P("| N | " + " | ".join(NAMES[p] for p in sets if p != "sbn") + " |")
+        P("|---|" + "---|" * (len(sets) - 1))
+        for n in sizes:
+            cells = []
+            for peer in sets:
+                if peer == "sbn":
+                    continue
+                t = [0, 0, 0]
+                for scene in scenes:
+                    for env in envs:
+                        a, b = by.get((scene, env, regime, "sbn", n)), by.get((scene, env, regime, peer, n))
+                        if not a or not b:
+                            continue
+                        common = sorted(set(a) & set(b))
+                        m, e = ci95([a[r][0] - b[r][0] for r in common])
+                        t[0 if m + e < 0 else 2 if m - e > 0 else 1] += 1
+                cells.append(f"{t[0]} / {t[1]} / {t[2]}")
+            P(f"| {n} | " + " | ".join(cells) + " |")
+        P("")
         # Plots: per environment, the geometric mean over scenes of the mean RMSE.
         for env in envs:
             series = []
