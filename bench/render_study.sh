@@ -4,7 +4,7 @@
 # report (bench/render_study_report.py) into docs/rendering-study.md and docs/rendering-study/.
 #
 #   bash bench/render_study.sh                 # the full grid (hours on a 2-core lavapipe)
-#   GRID=reduced bash bench/render_study.sh    # what fits in about half an hour
+#   GRID=reduced bash bench/render_study.sh    # docs/rendering-study.md's grid (about an hour)
 #
 # Light and models that nobody here made come from Debian packages, fetched with
 # `apt-get download` into WORK (nothing is installed): blender-data's CC0 world HDRIs
@@ -15,8 +15,9 @@
 #
 # The build needs every size: cmake -S . -B build -DSBN_RENDER_SIZES="16;32;64;128;256".
 # Environment: BUILD (build), WORK (BUILD/render_study), GRID (full | reduced), RES (image side;
-# 64), ROTATIONS (16), SIZES (16,32,64,128,256), SETS (all six), REFERENCE_DIRECTIONS (16384),
-# SCENES, ENVS (override the lists), KEEP=1 keeps the CSV of an earlier run and only reports.
+# 64), ROTATIONS (16), SIZES (16,32,64,128,256), SETS (all six), REFERENCE_DIRECTIONS (16384;
+# 8192 for the reduced grid), SCENES and ENVS (space-separated paths: every scene under every
+# map, replacing the grid), KEEP=1 keeps the CSV of an earlier run and only reports.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD:-$root/build}
@@ -58,25 +59,31 @@ models=$work/pkg/assimp-testmodels/usr/share/assimp/models/glTF2
 [ -f "$work/sky12.exr" ] || "$sky" --out "$work/sky12.exr"
 [ -f "$work/sky027.exr" ] || "$sky" --width 2048 --height 1024 --sun-radius 0.27 --float --out "$work/sky027.exr"  # half overflows
 
-scenes_full="$root/scenes/shadows.gltf $models/2CylinderEngine-glTF-Binary/2CylinderEngine.glb $models/ClearCoat-glTF/ClearCoatTest.gltf"
-envs_full="$work/sky12.exr $work/sky027.exr $hdri/forest.exr $hdri/city.exr $hdri/courtyard.exr $hdri/sunrise.exr"
+shadows=$root/scenes/shadows.gltf
+engine=$models/2CylinderEngine-glTF-Binary/2CylinderEngine.glb
+clearcoat=$models/ClearCoat-glTF/ClearCoatTest.gltf
+envs_full="$work/sky12.exr,$work/sky027.exr,$hdri/forest.exr,$hdri/city.exr,$hdri/courtyard.exr,$hdri/sunrise.exr"
+envs_five="$work/sky12.exr,$work/sky027.exr,$hdri/forest.exr,$hdri/city.exr,$hdri/courtyard.exr"
+# Jobs "scene|env,env,...": every scene under every map, or the reduced grid that was run
+# for docs/rendering-study.md (the 110k-triangle engine under three maps only).
 if [ "$grid" = reduced ]; then
-  scenes_default="$root/scenes/shadows.gltf $models/ClearCoat-glTF/ClearCoatTest.gltf"
-  envs_default="$work/sky12.exr $work/sky027.exr $hdri/forest.exr $hdri/city.exr $hdri/courtyard.exr"
+  jobs="$shadows|$envs_five $clearcoat|$envs_five $engine|$work/sky12.exr,$hdri/forest.exr,$work/sky027.exr"
 else
-  scenes_default=$scenes_full
-  envs_default=$envs_full
+  jobs="$shadows|$envs_full $engine|$envs_full $clearcoat|$envs_full"
 fi
-scenes=${SCENES:-$scenes_default}
-envs=${ENVS:-$envs_default}
+if [ -n "${SCENES:-}" ]; then  # SCENES and ENVS (space-separated) replace the lists
+  jobs=""
+  for scene in $SCENES; do jobs="$jobs $scene|$(echo ${ENVS:-${envs_full//,/ }} | tr ' ' ',')"; done
+fi
 
 # ---- the images ----
 csv=$work/results.csv
 if [ "${KEEP:-0}" != 1 ]; then
   rm -f "$csv"
-  for scene in $scenes; do
+  for job in $jobs; do
+    scene=${job%%|*}
     echo "render_study: $(basename "$scene") ($(( $(date +%s) - start )) s)"
-    nice -n 10 "$study" --scene "$scene" --env "${envs// /,}" --out "$csv" --width "$res" --height "$res" \
+    nice -n 10 "$study" --scene "$scene" --env "${job#*|}" --out "$csv" --width "$res" --height "$res" \
       --rotations "$rotations" --sizes "$sizes" --sets "$sets" --reference-directions "$refdirs"
   done
 fi
