@@ -89,6 +89,10 @@ if [ "${KEEP:-0}" != 1 ]; then
 fi
 elapsed=$(( $(date +%s) - start ))
 device=$("$render" --list-devices 2>/dev/null | head -1 || true)
-note="Grid: $grid ($res x $res pixels, reference $refdirs directions), made by \`GRID=$grid bash bench/render_study.sh\` in ${elapsed} s on ${device:-the default device}."
+if [ "${KEEP:-0}" = 1 ]; then
+  note="Report remade from the CSV of an earlier run ($csv); the grid is what that run had."
+else
+  note="Grid: $grid ($res x $res pixels, reference $refdirs directions), made by \`GRID=$grid bash bench/render_study.sh\` in ${elapsed} s on ${device:-the default device}."
+fi
 python3 "$root/bench/render_study_report.py" "$csv" "$root/docs/rendering-study.md" "$root/docs/rendering-study" "$note" >/dev/null
 echo "render_study: wrote docs/rendering-study.md and docs/rendering-study/*.svg (${elapsed} s)"
