@@ -14,14 +14,21 @@
 #define SBN_4096_CHECKSUM_LO 0xa7909a24u
 
 #if defined(__cplusplus) || defined(__STDC__) || defined(_MSC_VER)
-// C and C++: a numeric array (no string literal: MSVC rejects long ones).
+// C and C++: a numeric array (no string literal: MSVC rejects long ones); in C++17 one
+// definition per program (inline constexpr), in C one static copy per translation unit.
 #define SBN_4096_CHECKSUM 0xa3e9ba39a7909a24ULL
+#if defined(__cplusplus) && (__cplusplus >= 201703L || (defined(_MSVC_LANG) && _MSVC_LANG >= 201703L))
+#define SBN_TABLE_STORAGE inline constexpr
+#define SBN_TABLE_UNUSED
+#else
+#define SBN_TABLE_STORAGE static const
 #if defined(__GNUC__)
 #define SBN_TABLE_UNUSED __attribute__((unused))
 #else
 #define SBN_TABLE_UNUSED
 #endif
-#define SBN_TABLE_BEGIN static const float sbn_4096[SBN_4096_N * 3] SBN_TABLE_UNUSED = {
+#endif
+#define SBN_TABLE_BEGIN SBN_TABLE_STORAGE float sbn_4096[SBN_4096_N * 3] SBN_TABLE_UNUSED = {
 #define SBN_TABLE_POINT(x, y, z) x, y, z
 #define SBN_TABLE_END };
 #else
@@ -4150,6 +4157,7 @@ SBN_TABLE_END
 #endif
 #ifdef SBN_TABLE_UNUSED
 #undef SBN_TABLE_UNUSED
+#undef SBN_TABLE_STORAGE
 #endif
 
 #endif  // SBN_4096_H

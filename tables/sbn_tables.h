@@ -24,10 +24,18 @@ struct sbn_table_entry {
   double qs;
   const float* xyz;
 };
+#if defined(__cplusplus) && (__cplusplus >= 201703L || (defined(_MSVC_LANG) && _MSVC_LANG >= 201703L))
+#define SBN_TABLE_STORAGE inline constexpr
+#define SBN_TABLE_UNUSED
+#else
+#define SBN_TABLE_STORAGE static const
 #if defined(__GNUC__)
-__attribute__((unused))
+#define SBN_TABLE_UNUSED __attribute__((unused))
+#else
+#define SBN_TABLE_UNUSED
 #endif
-static const struct sbn_table_entry sbn_tables_list[SBN_TABLES_COUNT] = {
+#endif
+SBN_TABLE_STORAGE struct sbn_table_entry sbn_tables_list[SBN_TABLES_COUNT] SBN_TABLE_UNUSED = {
   {SBN_0032_N, SBN_0032_QS, sbn_0032},
   {SBN_0064_N, SBN_0064_QS, sbn_0064},
   {SBN_0128_N, SBN_0128_QS, sbn_0128},
@@ -37,6 +45,8 @@ static const struct sbn_table_entry sbn_tables_list[SBN_TABLES_COUNT] = {
   {SBN_2048_N, SBN_2048_QS, sbn_2048},
   {SBN_4096_N, SBN_4096_QS, sbn_4096}
 };
+#undef SBN_TABLE_STORAGE
+#undef SBN_TABLE_UNUSED
 #endif
 
 #endif  // SBN_TABLES_H
