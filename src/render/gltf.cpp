@@ -338,8 +338,14 @@ Scene load_gltf(const std::string& path) {
   tinygltf::Model model;
   gltf.SetImageLoader(load_checked_image, &model);
   std::string err, warn;
-  bool ok = ends_with(path, ".glb") ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
-                                    : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+  bool ok = false;
+  try {
+    ok = ends_with(path, ".glb") ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
+                                 : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+  } catch (const std::exception& e) {
+    // tinygltf 2.9.5 (Debian 13) lets std::out_of_range escape on some malformed files.
+    throw std::runtime_error(path + ": not a readable glTF file (" + one_line(e.what()) + ")");
+  }
   if (!ok) throw std::runtime_error(path + ": not a readable glTF file (" + one_line(err.empty() ? warn : err) + ")");
   Loader l{Reader{model, path}, {}, {}, {}};
   if (!model.scenes.empty()) {

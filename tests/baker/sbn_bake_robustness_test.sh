@@ -40,6 +40,9 @@ grep -q "N=24 current, kept" "$dir/wait.log" || say "second bake did not keep N=
 # kill mid-file (SIGXFSZ), once as a failed write (EFBIG, SIGXFSZ ignored); the next run
 # completes.
 before=$(sums)
+# Mesa 25's lavapipe writes its shader cache through a mapping, and dies of SIGBUS past the
+# limit before sbn-bake writes anything: the cache is not what this tests.
+export MESA_SHADER_CACHE_DISABLE=true
 (ulimit -f 4; "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>/dev/null); rc=$?
 [ $rc -eq $((128 + $(kill -l XFSZ))) ] || say "bake past the file size limit: exit $rc, expected SIGXFSZ"
 [ "$(sums)" = "$before" ] || say "a write killed by SIGXFSZ changed the previous set"
@@ -50,6 +53,7 @@ grep -q "File too large" "$dir/full.log" || say "no error naming the cause: $(ta
 [ "$(sums)" = "$before" ] || say "a failed write changed the previous set"
 "$table" verify "$dir/t/manifest.json" >/dev/null || say "the previous set does not verify after a failed write"
 ls -a "$dir" | grep -q sbn-stage && say "staging directory left after a failed write"
+unset MESA_SHADER_CACHE_DISABLE
 "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>/dev/null || say "the run after a failed write failed"
 grep -q '"n": 48' "$dir/t/manifest.json" || say "N=48 missing after the completing run"
 
