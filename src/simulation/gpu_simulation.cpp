@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 #include "shaders/accel.spv.h"
 #include "shaders/move.spv.h"
@@ -27,13 +29,26 @@ uint32_t local_size_for(uint32_t items) {
   while (local > 8 && (items + local - 1) / local < 4) local /= 2;
   return local;
 }
+// lavapipe (gallivm) silently ends an invocation's loops once they have run 65535 iterations
+// in all (LP_MAX_TGSI_LOOP_ITERATIONS; found in the renderer, docs/rendering.md). accel.comp
+// loops N + N/32 times per invocation (its per-target loops are unrolled), so larger N would
+// sum only part of the pairs. Measured: device and twin agree to 1.6e-7 at N = 16384.
+uint32_t checked_n(const Device& device, size_t n) {
+  constexpr size_t kLavapipeMaxN = 63000;
+  if (device.is_lavapipe() && n > kLavapipeMaxN)
+    throw std::invalid_argument("N = " + std::to_string(n) + " is above " + std::to_string(kLavapipeMaxN) +
+                                ", where lavapipe would cut the all-pairs loop short (it ends shader loops after "
+                                "65535 iterations); use another device (--device)");
+  return uint32_t(n);
+}
+
 }  // namespace
 
 GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, const Points& start_given,
                              uint32_t iterations_per_submit, Summation summation)
     : device_(device),
       p_(params),
-      n_(uint32_t(start_given.size())),
+      n_(checked_n(device, start_given.size())),
       batch_(std::max(1u, iterations_per_submit)),
       qs_(params.qs > 0 ? params.qs : default_qs(n_, params.law)),
       antipode_(antipode_radius(params, n_, qs_)),

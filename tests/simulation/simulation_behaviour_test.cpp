@@ -24,6 +24,12 @@ Points run_default(const Device& device, uint32_t n, uint64_t seed, RunResult* r
   return sim.positions();
 }
 
+TEST_F(Simulation, LavapipeRefusesNWhereItsLoopLimitWouldCutTheSumShort) {
+  if (!device().is_lavapipe()) GTEST_SKIP() << "lavapipe only";
+  EXPECT_THROW(GpuSimulation(device(), SimParams{}, random_points(63001, 1)), std::invalid_argument);
+  EXPECT_NO_THROW(GpuSimulation(device(), SimParams{}, random_points(4096, 1)));
+}
+
 TEST_F(Simulation, FibonacciEnergyMatchesThePaper) {
   EXPECT_NEAR(energy(fibonacci_points(64)), 4.0161e-2, 5e-6);
 }
