@@ -40,9 +40,12 @@ grep -q "N=24 current, kept" "$dir/wait.log" || say "second bake did not keep N=
 # kill mid-file (SIGXFSZ), once as a failed write (EFBIG, SIGXFSZ ignored); the next run
 # completes.
 before=$(sums)
-# Mesa 25's lavapipe writes its shader cache through a mapping, and dies of SIGBUS past the
-# limit before sbn-bake writes anything: the cache is not what this tests.
+# Mesa 25's lavapipe writes its shader cache, and (with the cache off) its compiled code,
+# through file mappings, and dies of SIGBUS past a small limit before sbn-bake writes
+# anything. Where a tiny Vulkan run cannot live under the limit, this part is skipped: the
+# limit itself is tested without Vulkan in tables.Transaction (RLIMIT_FSIZE).
 export MESA_SHADER_CACHE_DISABLE=true
+if (ulimit -f 4; trap '' XFSZ; "$gen" --n 8 --out - >/dev/null 2>&1); then
 (ulimit -f 4; "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>/dev/null); rc=$?
 [ $rc -eq $((128 + $(kill -l XFSZ))) ] || say "bake past the file size limit: exit $rc, expected SIGXFSZ"
 [ "$(sums)" = "$before" ] || say "a write killed by SIGXFSZ changed the previous set"
@@ -53,6 +56,9 @@ grep -q "File too large" "$dir/full.log" || say "no error naming the cause: $(ta
 [ "$(sums)" = "$before" ] || say "a failed write changed the previous set"
 "$table" verify "$dir/t/manifest.json" >/dev/null || say "the previous set does not verify after a failed write"
 ls -a "$dir" | grep -q sbn-stage && say "staging directory left after a failed write"
+else
+  echo "note: the Vulkan driver cannot run under ulimit -f 4 here; file-size-limit bakes skipped"
+fi
 unset MESA_SHADER_CACHE_DISABLE
 "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>/dev/null || say "the run after a failed write failed"
 grep -q '"n": 48' "$dir/t/manifest.json" || say "N=48 missing after the completing run"
