@@ -35,13 +35,6 @@ const char* kHelp =
     "Appends rows scene,env,regime,set,n,rotation,ssim,rmse,seconds (regime: stored, global,\n"
     "pixel, or reference-check) to the CSV, with a header if the file is new.\n";
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 std::string base_name(const std::string& path) {
   auto slash = path.rfind('/');
@@ -65,9 +58,9 @@ int study(int argc, char** argv) {
   if (answered_help_or_devices(args, kHelp)) return 0;
   for (const char* required : {"scene", "env", "out"})
     if (!args.has(required)) throw UsageError(std::string("--") + required + " is required (see --help)");
-  const std::vector<std::string> sets = split(args.get("sets", "sbn,fibonacci,hammersley,sobol,lp,random"));
+  const std::vector<std::string> sets = split_list(args.get("sets", "sbn,fibonacci,hammersley,sobol,lp,random"));
   std::vector<uint32_t> sizes;
-  for (const std::string& s : split(args.get("sizes", "16,32,64,128,256"))) sizes.push_back(uint32_t(std::stoul(s)));
+  for (const std::string& s : split_list(args.get("sizes", "16,32,64,128,256"))) sizes.push_back(uint32_t(std::stoul(s)));
   std::vector<const TableVariant*> variants;
   for (const std::string& set : sets)
     for (uint32_t n : sizes) variants.push_back(&find_variant(set, n));  // unknown ones fail before rendering
@@ -84,7 +77,7 @@ int study(int argc, char** argv) {
   const std::string scene_name = base_name(scene_path);
   Scene scene = load_gltf(scene_path);
   std::vector<std::pair<std::string, Image>> envs;
-  for (const std::string& e : split(args.get("env", ""))) envs.emplace_back(base_name(e), read_exr(e));
+  for (const std::string& e : split_list(args.get("env", ""))) envs.emplace_back(base_name(e), read_exr(e));
   if (envs.empty()) throw UsageError("--env names no file");
   const std::string out_path = args.get("out", "");
   const bool fresh = !std::ifstream(out_path).good();

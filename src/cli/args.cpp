@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <sstream>
 
 namespace sbn {
 
@@ -87,6 +88,14 @@ uint64_t Args::integer(const std::string& name, uint64_t fallback, uint64_t min,
     throw UsageError("--" + name + ": " + s + " is out of range [" + std::to_string(min) + ", " +
                      std::to_string(max) + "]");
   return v;
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
 }
 
 }  // namespace sbn

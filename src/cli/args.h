@@ -19,6 +19,9 @@ class UsageError : public std::runtime_error {
 // main() of a tool without Vulkan: runs body; any exception prints "tool: message" as one
 // line on stderr and gives exit code 2 (bad usage and bad input alike).
 int run_cli(const char* tool, int (*body)(int, char**), int argc, char** argv);
+
+// "a,b,,c" -> {"a", "b", "c"}: the items of a comma list, empty ones dropped.
+std::vector<std::string> split_list(const std::string& text);
 // Flushes stdout; if that or an earlier write failed, prints "tool: cannot write to standard
 // output: ..." and returns 2 (or rc if it is already an error). Both wrappers call it.
 int finish_stdout(const char* tool, int rc);

@@ -24,13 +24,6 @@ const char* kHelp =
     "Writes SET_NNNN.h/.bin, sbn_tables.h and manifest.json into DIR for every set and size\n"
     "(and each --extra pair). The random set uses --seed (default 1). Exit 0, or 2 on bad input.\n";
 
-std::vector<std::string> split(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 uint32_t parse_n(const std::string& s) {
   if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 7)
@@ -57,9 +50,9 @@ int run(int argc, char** argv) {
   if (!args.has("out")) throw sbn::UsageError("--out DIR is required");
   const uint64_t seed = args.integer("seed", 1, 0, UINT64_MAX);
   std::vector<std::pair<std::string, uint32_t>> wanted;
-  for (const std::string& set : split(args.get("sets", "")))
-    for (const std::string& n : split(args.get("sizes", ""))) wanted.emplace_back(set, parse_n(n));
-  for (const std::string& e : split(args.get("extra", ""))) {
+  for (const std::string& set : sbn::split_list(args.get("sets", "")))
+    for (const std::string& n : sbn::split_list(args.get("sizes", ""))) wanted.emplace_back(set, parse_n(n));
+  for (const std::string& e : sbn::split_list(args.get("extra", ""))) {
     auto colon = e.find(':');
     if (colon == std::string::npos) throw sbn::UsageError("--extra wants SET:N, got '" + e + "'");
     wanted.emplace_back(e.substr(0, colon), parse_n(e.substr(colon + 1)));
