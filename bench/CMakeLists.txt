@@ -99,3 +99,7 @@ set_tests_properties(sbn_accuracy_cost_smoke PROPERTIES ENVIRONMENT "${SBN_TEST_
 # The rendering statistics (bench/render_study.sh, docs/rendering-study.md).
 add_executable(sbn-render-study render_study.cpp)
 target_link_libraries(sbn-render-study PRIVATE sbn_render sbn_cli)
+
+# The progressive-table experiments (docs/progressive.md).
+add_executable(sbn-progressive-methods progressive_methods.cpp)
+target_link_libraries(sbn-progressive-methods PRIVATE sbn_args sbn_descent sbn_metrics sbn_sets sbn_util)

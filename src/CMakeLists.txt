@@ -5,7 +5,7 @@ target_include_directories(sbn_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(sbn_sets STATIC sets/basic_sets.cpp sets/point_file.cpp)
 target_link_libraries(sbn_sets PUBLIC sbn_util glm::glm)
 
-add_library(sbn_metrics STATIC metrics/energy.cpp)
+add_library(sbn_metrics STATIC metrics/energy.cpp metrics/prefix_energy.cpp)
 target_link_libraries(sbn_metrics PUBLIC sbn_sets PRIVATE OpenMP::OpenMP_CXX)
 
 add_library(sbn_device STATIC device/vk_check.cpp device/instance.cpp device/device.cpp
@@ -19,7 +19,7 @@ target_link_libraries(sbn_simulation PUBLIC sbn_device sbn_sets PRIVATE sbn_shad
 # The double-precision descent of eq. 4 (the bake's last stage): CPU only, no Vulkan.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LBFGS REQUIRED IMPORTED_TARGET liblbfgs)
-add_library(sbn_descent STATIC simulation/energy_descent.cpp)
+add_library(sbn_descent STATIC simulation/chord_sum.cpp simulation/energy_descent.cpp simulation/progressive_descent.cpp simulation/progressive_build.cpp)
 target_link_libraries(sbn_descent PUBLIC sbn_sets PRIVATE sbn_metrics PkgConfig::LBFGS OpenMP::OpenMP_CXX)
 
 # Argument parsing alone (no Vulkan), and the device options on top of it.

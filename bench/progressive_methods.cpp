@@ -1,0 +1,103 @@
+// sbn-progressive-methods: builds a progressive table with the given options and prints the
+// ratio of every prefix's eq. 4 energy to the conjectured optimum and (with --standalone DIR)
+// to the standalone table of the same size. The measurements behind docs/progressive.md.
+#include <cmath>
+#include <cstdio>
+#include <algorithm>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "cli/args.h"
+#include "metrics/energy.h"
+#include "metrics/prefix_energy.h"
+#include "sets/point_file.h"
+#include "simulation/progressive_build.h"
+
+namespace {
+
+int run(int argc, char** argv) {
+  sbn::Args args(argc, argv,
+                 {"n", "seed", "candidates", "min-prefix", "every", "power-of-two", "full-set", "iterations", "stall", "out",
+                  "csv", "input", "only", "growth", "standalone", "label"}, {"order"});
+  uint32_t n = uint32_t(args.integer("n", 1024, 2, 65536));
+  sbn::ProgressiveOptions o;
+  o.seed = uint64_t(args.integer("seed", 1, 0, 1 << 30));
+  o.candidates = uint32_t(args.integer("candidates", 8, 1, 1000));
+  o.weights.min_prefix = uint32_t(args.integer("min-prefix", 16, 1, 65536));
+  o.growth = args.number("growth", 2, 1.0001, 100);
+  o.weights.every_prefix = args.number("every", 1, 0, 1e9);
+  o.weights.power_of_two = args.number("power-of-two", 0, 0, 1e9);
+  o.weights.full_set = args.number("full-set", 0, 0, 1e9);
+  o.descent.max_iterations = uint32_t(args.integer("iterations", 3000, 1, 1000000));
+  o.descent.objective_stall = args.number("stall", 1e-9, 0, 1);
+  o.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+  sbn::Points pts;
+  double seconds = 0;
+  if (args.has("input")) {
+    pts = sbn::read_point_file(args.get("input", ""));
+    if (args.has("order")) pts = sbn::order_by_elimination(pts);
+    if (o.descent.max_iterations > 1) {
+    std::vector<double> w = sbn::prefix_weights(pts.size(), o.weights);
+    if (args.has("only")) {
+      std::fill(w.begin(), w.end(), 0.0);
+      for (const auto& k : sbn::split_list(args.get("only", ""))) w[std::stoul(k) - 1] = 1.0;
+    }
+    sbn::ProgressiveResult r = sbn::descend_progressive(pts, w, o.descent);
+    std::fprintf(stderr, "descent: %.6f -> %.6f, %u iterations (%s)\n", r.objective_before, r.objective_after,
+                 r.iterations, r.stop.c_str());
+    pts = r.points;
+    seconds = r.seconds;
+    }
+  } else {
+    sbn::ProgressiveBuild b = sbn::build_progressive(n, o);
+    pts = b.points;
+    seconds = b.seconds;
+  }
+  n = uint32_t(pts.size());
+  std::vector<double> e = sbn::prefix_energies(pts);
+  double worst = 0;
+  uint32_t worst_k = 0;
+  std::string csv = "k,energy,ratio_to_conjectured\n";
+  for (uint32_t k = 16; k <= n; ++k) {
+    double r = e[k - 1] / sbn::conjectured_optimal_energy(k);
+    if (r > worst) worst = r, worst_k = k;
+    char line[96];
+    std::snprintf(line, sizeof line, "%u,%.12e,%.6f\n", k, e[k - 1], r);
+    csv += line;
+  }
+  // Standalone energies ("n energy" lines): the best single set of each size we have.
+  std::map<uint32_t, double> standalone;
+  if (args.has("standalone")) {
+    std::ifstream in(args.get("standalone", ""));
+    uint32_t k;
+    double ek;
+    while (in >> k >> ek) standalone[k] = ek;
+  }
+  double worst_pow2 = 0;
+  uint32_t worst_pow2_k = 0;
+  std::vector<double> ratios;
+  for (uint32_t k = 16; k <= n; ++k) ratios.push_back(e[k - 1] / sbn::conjectured_optimal_energy(k));
+  std::vector<double> sorted = ratios;
+  std::sort(sorted.begin(), sorted.end());
+  for (uint32_t k = 16; k <= n; k *= 2) {
+    double rs = standalone.count(k) ? e[k - 1] / standalone[k] : 0;
+    if (k < n && rs > worst_pow2) worst_pow2 = rs, worst_pow2_k = k;
+    std::fprintf(stderr, "  k=%u ratio=%.5f to_standalone=%.5f\n", k, e[k - 1] / sbn::conjectured_optimal_energy(k), rs);
+  }
+  double full_rs = standalone.count(n) ? e[n - 1] / standalone[n] : 0;
+  // One CSV row: label,N,seconds,worst_ratio,worst_k,median_ratio,worst_pow2_to_standalone,its k,full_to_standalone
+  std::printf("%s,%u,%.1f,%.5f,%u,%.5f,%.5f,%u,%.5f\n", args.get("label", "-").c_str(), n, seconds, worst, worst_k,
+              sorted[sorted.size() / 2], worst_pow2, worst_pow2_k, full_rs);
+  if (args.has("csv")) {
+    FILE* f = std::fopen(args.get("csv", "").c_str(), "w");
+    if (f) std::fputs(csv.c_str(), f), std::fclose(f);
+  }
+  if (args.has("out")) sbn::write_point_file(args.get("out", ""), pts);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return sbn::run_cli("sbn-progressive-methods", run, argc, argv); }

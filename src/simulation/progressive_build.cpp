@@ -1,0 +1,93 @@
+#include "simulation/progressive_build.h"
+
+#include <algorithm>
+#include <cmath>
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+#include "sets/basic_sets.h"
+#include "sets/rng.h"
+
+namespace sbn {
+
+void insert_in_gaps(Points& points, uint32_t count, uint32_t candidates, uint64_t seed) {
+  Points pool = random_points(count * std::max(candidates, 1u), seed);
+  size_t next = 0;
+  for (uint32_t added = 0; added < count; ++added) {
+    glm::dvec3 best{};
+    double best_gap = -1;
+    for (uint32_t c = 0; c < std::max(candidates, 1u); ++c) {
+      const glm::dvec3& q = pool[next++];
+      double nearest = 4.0;  // squared chord, at most 4
+      for (const auto& p : points) {
+        glm::dvec3 d = p - q;
+        nearest = std::min(nearest, glm::dot(d, d));
+        if (nearest <= best_gap) break;  // cannot win any more
+      }
+      if (nearest > best_gap) best_gap = nearest, best = q;
+    }
+    points.push_back(best);
+  }
+}
+
+ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
+  if (n < 2) throw std::invalid_argument("build_progressive: needs at least 2 points");
+  if (o.first_level < 2) throw std::invalid_argument("build_progressive: the first level needs at least 2 points");
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<uint32_t> sizes;
+  if (!(o.growth > 1.0)) throw std::invalid_argument("build_progressive: levels must grow");
+  for (double s = std::min(o.first_level, n); s < n; s = std::max(s + 1, std::ceil(s * o.growth)))
+    sizes.push_back(uint32_t(s));
+  sizes.push_back(n);
+
+  ProgressiveBuild b;
+  ProgressiveSettings settings = o.descent;
+  settings.on_iteration = nullptr;
+  for (size_t level = 0; level < sizes.size(); ++level) {
+    uint32_t size = sizes[level];
+    if (level == 0)
+      b.points = random_points(size, o.seed);
+    else
+      insert_in_gaps(b.points, size - uint32_t(b.points.size()), o.candidates, o.seed + level);
+    ProgressiveResult r = descend_progressive(b.points, prefix_weights(size, o.weights), settings);
+    b.points = std::move(r.points);
+    ProgressiveLevel l{size, r.iterations, r.evaluations, r.stop, r.objective_before, r.objective_after, r.seconds};
+    b.levels.push_back(l);
+    if (o.log) {
+      char line[160];
+      std::snprintf(line, sizeof line, "level %u: objective %.6f -> %.6f, %u iterations (%s), %.1f s", size,
+                    l.objective_before, l.objective_after, l.iterations, l.stop.c_str(), l.seconds);
+      o.log(line);
+    }
+  }
+  b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return b;
+}
+
+}  // namespace sbn
+
+namespace sbn {
+
+Points order_by_elimination(const Points& points) {
+  const size_t n = points.size();
+  std::vector<double> row(n, 0.0);  // sum of chords to the points still in the set
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < n; ++j)
+      if (i != j) row[i] += glm::length(points[i] - points[j]);
+  std::vector<bool> gone(n, false);
+  Points reversed;
+  reversed.reserve(n);
+  for (size_t left = n; left > 0; --left) {
+    size_t pick = n;
+    for (size_t i = 0; i < n; ++i)
+      if (!gone[i] && (pick == n || row[i] < row[pick])) pick = i;  // first index wins ties
+    gone[pick] = true;
+    reversed.push_back(points[pick]);
+    for (size_t i = 0; i < n; ++i)
+      if (!gone[i]) row[i] -= glm::length(points[i] - points[pick]);
+  }
+  return Points(reversed.rbegin(), reversed.rend());
+}
+
+}  // namespace sbn

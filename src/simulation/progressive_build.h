@@ -1,0 +1,53 @@
+#pragma once
+// Builds a progressive table: levels of doubling size (16, 32, ..., N). Each level keeps the
+// points of the one before, inserts the new ones into the largest gaps (best candidate of a
+// few seeded random ones), then descends the prefix-weighted objective over all points so far
+// (progressive_descent.h). The order of the points is the order of insertion.
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "simulation/progressive_descent.h"
+
+namespace sbn {
+
+struct ProgressiveOptions {
+  uint32_t first_level = 16;  // size of the first level
+  double growth = 2.0;        // each level this many times the last (rounded up)
+  uint64_t seed = 1;          // of the first level's random start and of the insertion candidates
+  uint32_t candidates = 8;    // random candidates per inserted point; the farthest from the set wins
+  PrefixWeights weights;
+  ProgressiveSettings descent;  // per level (on_iteration is ignored)
+  std::function<void(const std::string&)> log;  // one line per level, if set
+};
+
+struct ProgressiveLevel {
+  uint32_t size = 0, iterations = 0, evaluations = 0;
+  std::string stop;
+  double objective_before = 0, objective_after = 0, seconds = 0;
+};
+
+struct ProgressiveBuild {
+  Points points;
+  std::vector<ProgressiveLevel> levels;
+  double seconds = 0;
+};
+
+// Throws std::invalid_argument for n < 2 or first_level < 2.
+ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& options = {});
+
+// Appends `count` points to `points`, each the farthest (largest nearest-neighbour distance)
+// of `candidates` random points drawn from rng seed `seed`.
+void insert_in_gaps(Points& points, uint32_t count, uint32_t candidates, uint64_t seed);
+
+}  // namespace sbn
+
+namespace sbn {
+
+// Orders a finished set so that its prefixes are even: repeatedly removes the point whose
+// removal leaves the lowest eq. 4 energy (the one with the smallest sum of chords to the
+// rest, the most crowded), and returns the points in reverse order of removal. O(N^2).
+Points order_by_elimination(const Points& points);
+
+}  // namespace sbn
