@@ -136,7 +136,7 @@ int bake(int argc, char** argv) {
   // Every table the directory holds now: kept unless re-baked below. A damaged one is
   // reported and re-baked if its size was asked for; otherwise the bake stops, since
   // rewriting the manifest without it would drop it silently.
-  std::map<uint32_t, BakedTable> tables;
+  std::map<uint32_t, TableSetEntry> tables;
   std::map<uint32_t, bool> current;
   const std::set<uint32_t> wanted(sizes.begin(), sizes.end());
   std::string manifest_path = dir + "/" + kManifestName;
@@ -161,7 +161,7 @@ int bake(int argc, char** argv) {
         continue;
       }
       TableLoad load = load_table(dir + "/" + e.bin);
-      BakedTable b;
+      TableSetEntry b;
       b.table = Table{e.n, e.qs, e.energy, e.law, load.table.encoding, load.table.xyz, e.name};
       b.tuning = e.tuning;
       b.command = e.command;
@@ -173,7 +173,7 @@ int bake(int argc, char** argv) {
                        "to re-bake them (nothing was changed)");
   }
 
-  BakeOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion};
+  TableSetOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion};
   auto t0 = Clock::now();
   // Cost model for the time-left estimate: the all-pairs work, plus a fixed cost per size
   // (pipeline creation and shader compilation) worth about 450^2 pairs.
@@ -212,7 +212,7 @@ int bake(int argc, char** argv) {
       ++failures;
       continue;
     }
-    BakedTable b;
+    TableSetEntry b;
     b.table.n = n;
     b.table.qs = r.best.qs;
     b.table.law = std::string(law_name(settings.law));
@@ -260,7 +260,7 @@ int bake(int argc, char** argv) {
     b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out + setting_flags;
     tables[n] = b;
     // Written after every size: an interrupted bake keeps what it finished.
-    std::vector<BakedTable> all;
+    std::vector<TableSetEntry> all;
     for (const auto& [k, v] : tables) all.push_back(v);
     write_table_set(dir, all, opts);
   }
@@ -269,7 +269,7 @@ int bake(int argc, char** argv) {
                out.c_str());
   if (tables.empty()) return 1;
   // Re-write once so the index header and manifest exist even if every size was current.
-  std::vector<BakedTable> all;
+  std::vector<TableSetEntry> all;
   for (const auto& [k, v] : tables) all.push_back(v);
   write_table_set(dir, all, opts);
   return failures ? 1 : 0;

@@ -64,7 +64,7 @@ int run(int argc, char** argv) {
     if (i > 1 && std::string(argv[i - 1]) == "--out") a = "DIR";  // no build paths in the headers
     command += " " + a;
   }
-  std::vector<sbn::BakedTable> tables;
+  std::vector<sbn::TableSetEntry> tables;
   for (const auto& [set, n] : wanted) {
     sbn::Points pts = sbn::generate_named_set(set, n, seed);
     sbn::Table t;
@@ -79,12 +79,12 @@ int run(int argc, char** argv) {
       glm::dvec3 u = glm::normalize(p);
       t.xyz.insert(t.xyz.end(), {float(u.x), float(u.y), float(u.z)});
     }
-    sbn::BakedTable b;
+    sbn::TableSetEntry b;
     b.table = std::move(t);
     b.tuning = {{"set", set}, {"seed", seed}};
     tables.push_back(std::move(b));
   }
-  auto files = sbn::render_table_set(std::move(tables), {command, "sbn-render-tables 0.1.0"});
+  auto files = sbn::format_table_set(std::move(tables), {command, "sbn-render-tables 0.1.0"});
   const std::filesystem::path dir(args.get("out", ""));
   std::filesystem::create_directories(dir);
   int written = 0;

@@ -42,19 +42,19 @@ void check_text(const std::string& what, const std::string& s) {
 
 }  // namespace
 
-std::map<std::string, std::string> render_table_set(std::vector<BakedTable> tables, const BakeOptions& options) {
+std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> tables, const TableSetOptions& options) {
   check_text("tool version", options.tool_version);
-  std::sort(tables.begin(), tables.end(), [](const BakedTable& a, const BakedTable& b) {
+  std::sort(tables.begin(), tables.end(), [](const TableSetEntry& a, const TableSetEntry& b) {
     return a.table.n != b.table.n ? a.table.n < b.table.n : table_name(a.table) < table_name(b.table);
   });
   std::map<std::string, std::string> files;
   std::vector<Table> plain;
   json entries = json::array();
-  for (const BakedTable& b : tables) {
+  for (const TableSetEntry& b : tables) {
     const Table& t = b.table;
     const std::string name = table_name(t), command = b.command.empty() ? options.command : b.command;
     if (files.count(name + ".bin")) throw std::invalid_argument("two tables are named '" + name + "'");
-    std::string bin = encode_table_bin(t), header = render_table_header(t, command);
+    std::string bin = encode_table_bin(t), header = format_table_header(t, command);
     if (!b.tuning.is_object()) throw std::invalid_argument("table " + name + ": tuning must be a JSON object");
     entries.push_back({{"name", name},
                        {"n", t.n},
@@ -73,7 +73,7 @@ std::map<std::string, std::string> render_table_set(std::vector<BakedTable> tabl
     files[name + ".h"] = std::move(header);
     plain.push_back(t);
   }
-  std::string index = render_index_header(plain, options.command);
+  std::string index = format_index_header(plain, options.command);
   json manifest = {{"format", "sbn-table-manifest"},
                    {"format_version", 1},
                    {"command", options.command},
@@ -86,8 +86,8 @@ std::map<std::string, std::string> render_table_set(std::vector<BakedTable> tabl
   return files;
 }
 
-void write_table_set(const std::string& dir, std::vector<BakedTable> tables, const BakeOptions& options) {
-  std::map<std::string, std::string> files = render_table_set(std::move(tables), options);
+void write_table_set(const std::string& dir, std::vector<TableSetEntry> tables, const TableSetOptions& options) {
+  std::map<std::string, std::string> files = format_table_set(std::move(tables), options);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create directory '" + dir + "': " + ec.message());

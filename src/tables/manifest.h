@@ -11,13 +11,13 @@
 
 namespace sbn {
 
-struct BakedTable {
+struct TableSetEntry {
   Table table;
   nlohmann::json tuning = nlohmann::json::object();  // free-form: candidates, iterations, seconds, device
-  std::string command;                               // regenerating command; empty = BakeOptions::command
+  std::string command;                               // regenerating command; empty = TableSetOptions::command
 };
 
-struct BakeOptions {
+struct TableSetOptions {
   std::string command;       // regenerating command, written into every header and the manifest
   std::string tool_version;  // e.g. "sbn-bake 0.1.0"
 };
@@ -28,15 +28,15 @@ inline constexpr const char* kIndexHeaderName = "sbn_tables.h";
 // File name -> bytes of everything write_table_set writes (tables sorted by N, then name).
 // Same inputs, same bytes. Throws std::invalid_argument for a bad table, duplicate names,
 // or a bad command/tool version.
-std::map<std::string, std::string> render_table_set(std::vector<BakedTable> tables, const BakeOptions& options);
+std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> tables, const TableSetOptions& options);
 
-// Creates dir if needed and writes render_table_set's files as one transaction
+// Creates dir if needed and writes format_table_set's files as one transaction
 // (util/directory_swap.h): the new set is staged beside dir, fsync'ed, and swapped in with
 // one atomic directory exchange, so dir holds the whole old set or the whole new set at
 // every moment, a kill or a full disk included. Takes dir's DirectoryLock (re-entrant) for
 // the write. Other files in dir (earlier tables no longer listed, a README) are carried
 // over. Throws std::runtime_error naming the file and the cause; the old set is then intact.
-void write_table_set(const std::string& dir, std::vector<BakedTable> tables, const BakeOptions& options);
+void write_table_set(const std::string& dir, std::vector<TableSetEntry> tables, const TableSetOptions& options);
 
 struct ManifestEntry {
   std::string name, law, encoding, command, tool_version;

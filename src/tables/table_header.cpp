@@ -75,7 +75,7 @@ std::string double_literal(double value) {
   return with_point(std::string(buf, r.ptr));
 }
 
-std::string render_table_header(const Table& t, const std::string& command) {
+std::string format_table_header(const Table& t, const std::string& command) {
   check_command(command);
   std::vector<float> xyz = stored_points(t);  // validates t
   const std::string name = table_name(t), M = upper(name);
@@ -136,7 +136,7 @@ std::string render_table_header(const Table& t, const std::string& command) {
   return h;
 }
 
-std::string render_index_header(const std::vector<Table>& tables, const std::string& command) {
+std::string format_index_header(const std::vector<Table>& tables, const std::string& command) {
   check_command(command);
   std::string h;
   h += "// sbn_tables.h: every baked spherical blue noise table.\n";

@@ -15,10 +15,10 @@ inline constexpr uint32_t kConstArrayMaxN = 1024;
 // The header of one table (<name>.h). `command` is the regenerating command, written into
 // a comment; it must be printable ASCII and must not end in '\' (that would continue the
 // comment onto the next line). Throws std::invalid_argument.
-std::string render_table_header(const Table& table, const std::string& command);
+std::string format_table_header(const Table& table, const std::string& command);
 
 // sbn_tables.h: includes every table header and, in C/C++, a lookup list by N.
-std::string render_index_header(const std::vector<Table>& tables, const std::string& command);
+std::string format_index_header(const std::vector<Table>& tables, const std::string& command);
 
 // What a table header states, read back from its text (for verification and tests).
 struct HeaderFacts {

@@ -9,10 +9,10 @@
 namespace sbn::test {
 namespace {
 
-const BakeOptions kOptions = {"sbn-bake --out tables", "sbn-bake 0.1.0"};
+const TableSetOptions kOptions = {"sbn-bake --out tables", "sbn-bake 0.1.0"};
 
-std::vector<BakedTable> sample_set() {
-  BakedTable a{fibonacci_table(128)}, b{fibonacci_table(64, Encoding::Oct32)};
+std::vector<TableSetEntry> sample_set() {
+  TableSetEntry a{fibonacci_table(128)}, b{fibonacci_table(64, Encoding::Oct32)};
   a.tuning = {{"candidates", {100.0, 110.5}}, {"iterations", 4000}, {"seconds", 1.25}, {"device", "llvmpipe"}};
   return {a, b};
 }
@@ -24,18 +24,18 @@ ScratchDir baked() {
 }
 
 TEST(Manifest, IdenticalInputsGiveIdenticalBytes) {
-  auto first = render_table_set(sample_set(), kOptions);
-  auto second = render_table_set(sample_set(), kOptions);
+  auto first = format_table_set(sample_set(), kOptions);
+  auto second = format_table_set(sample_set(), kOptions);
   EXPECT_EQ(first, second);
-  std::vector<BakedTable> reversed = sample_set();
+  std::vector<TableSetEntry> reversed = sample_set();
   std::swap(reversed[0], reversed[1]);
-  EXPECT_EQ(first, render_table_set(reversed, kOptions));  // sorted by N, not by input order
+  EXPECT_EQ(first, format_table_set(reversed, kOptions));  // sorted by N, not by input order
   EXPECT_EQ(first.size(), 6u);                              // 2 x (.bin, .h), index, manifest
 }
 
 TEST(Manifest, WritesFilesThatMatchTheRendering) {
   auto dir = baked();
-  for (const auto& [name, bytes] : render_table_set(sample_set(), kOptions)) EXPECT_EQ(read_text(dir / name), bytes) << name;
+  for (const auto& [name, bytes] : format_table_set(sample_set(), kOptions)) EXPECT_EQ(read_text(dir / name), bytes) << name;
 }
 
 TEST(Manifest, ReadBackHasEveryField) {
@@ -101,8 +101,8 @@ TEST(Manifest, VerifyCatchesMissingFiles) {
 }
 
 TEST(Manifest, RejectsDuplicateNamesAndPathsInFileNames) {
-  std::vector<BakedTable> twice = {{fibonacci_table(64)}, {fibonacci_table(64)}};
-  EXPECT_THROW(render_table_set(twice, kOptions), std::invalid_argument);
+  std::vector<TableSetEntry> twice = {{fibonacci_table(64)}, {fibonacci_table(64)}};
+  EXPECT_THROW(format_table_set(twice, kOptions), std::invalid_argument);
   auto dir = baked();
   std::string m = read_text(dir / "manifest.json");
   m.replace(m.find("\"sbn_0128.bin\""), 14, "\"../x.bin\"");

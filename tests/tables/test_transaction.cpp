@@ -28,13 +28,13 @@ namespace {
 namespace fs = std::filesystem;
 using Files = std::map<std::string, std::string>;
 
-const BakeOptions kOptions = {"sbn-bake --out t", "sbn-bake test"};
+const TableSetOptions kOptions = {"sbn-bake --out t", "sbn-bake test"};
 
 // The previous set: 32 and 64. The next one changes 32, keeps 64 and adds 48, so the write
 // has new files, unchanged files (hard-linked) and carried files (a user's README).
-std::vector<BakedTable> old_set() { return {{fibonacci_table(32)}, {fibonacci_table(64)}}; }
-std::vector<BakedTable> new_set() {
-  BakedTable changed{fibonacci_table(32)};
+std::vector<TableSetEntry> old_set() { return {{fibonacci_table(32)}, {fibonacci_table(64)}}; }
+std::vector<TableSetEntry> new_set() {
+  TableSetEntry changed{fibonacci_table(32)};
   changed.table.qs = 7.5;
   return {changed, {fibonacci_table(48)}, {fibonacci_table(64)}};
 }
@@ -49,8 +49,8 @@ Files snapshot(const fs::path& dir) {
 }
 
 // What dir must hold after a complete write of `tables` over a directory holding `before`.
-Files expected_after(const std::vector<BakedTable>& tables, Files before) {
-  for (const auto& [name, bytes] : render_table_set(tables, kOptions)) before[name] = bytes;
+Files expected_after(const std::vector<TableSetEntry>& tables, Files before) {
+  for (const auto& [name, bytes] : format_table_set(tables, kOptions)) before[name] = bytes;
   return before;
 }
 
@@ -252,7 +252,7 @@ TEST_F(Transaction, FullDiskKeepsThePreviousSet) {
   mounted_ = true;
   fs::path dir = mnt_ / "t";
   Files before = prepare(dir);
-  BakedTable big{fibonacci_table(8192)};  // ~360 KB of header: more than the disk holds
+  TableSetEntry big{fibonacci_table(8192)};  // ~360 KB of header: more than the disk holds
   std::string message;
   try {
     write_table_set(dir.string(), {big, {fibonacci_table(64)}}, kOptions);
