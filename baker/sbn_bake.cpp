@@ -11,6 +11,7 @@
 #include "metrics/energy.h"
 #include "metrics/structure.h"
 #include "sets/basic_sets.h"
+#include "progressive_bake.h"
 #include "size_spec.h"
 #include "tables/manifest.h"
 #include "tables/sha256.h"
@@ -40,16 +41,20 @@ const char* kHelp =
     "  --law L              inverse-square (default), cosine, cosine-all, chord (eq. 4's gradient)\n"
     "  --iterations K       dynamics iteration limit per candidate (default 2000)\n"
     "  --candidates C       qs candidates on the first start (default 2)\n"
-    "  --descent-iterations K  L-BFGS iteration limit of the eq. 4 descent (default 3000)\n"
+    "  --descent-iterations K  L-BFGS iteration limit of the eq. 4 descent (default 3000;\n"
+    "                       with --progressive 500 per descent)\n"
     "  --seed S             seed of the first random start (default 1; more starts use S+1, ...)\n"
-    "  --force              re-bake sizes that are already current\n";
+    "  --force              re-bake sizes that are already current\n"
+    "  --progressive        bake progressive tables instead (sbn_progressive_NNNN): every prefix\n"
+    "                       of the first K points, K = 1..N, is a good K-point set\n"
+    "                       (docs/progressive.md); the plain tables in DIR are kept\n";
 
 using Clock = std::chrono::steady_clock;
 
 int bake(int argc, char** argv) {
   using namespace sbn;
   std::set<std::string> options = {"sizes", "out", "law", "iterations", "candidates", "seed", "descent-iterations"};
-  std::set<std::string> flags = {"help", "force"};
+  std::set<std::string> flags = {"help", "force", "progressive"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
   if (answered_help_or_devices(args, kHelp)) return 0;
@@ -74,6 +79,12 @@ int bake(int argc, char** argv) {
   settings.descent.max_iterations =
       uint32_t(args.integer("descent-iterations", settings.descent.max_iterations, 1, 1000000));
   bool force = args.has("force");
+  const bool progressive = args.has("progressive");
+  if (progressive && (args.has("law") || args.has("iterations") || args.has("candidates")))
+    throw UsageError("--progressive uses no dynamics: --law, --iterations and --candidates do not apply");
+  ProgressiveOptions progressive_options = default_progressive_options();
+  progressive_options.seed = settings.seed;
+  if (args.has("descent-iterations")) progressive_options.descent.max_iterations = settings.descent.max_iterations;
 
   // The flags that change the result; they go into every regenerating command.
   std::string setting_flags;
@@ -83,6 +94,7 @@ int bake(int argc, char** argv) {
   if (args.has("seed")) setting_flags += " --seed " + std::to_string(settings.seed);
   if (args.has("descent-iterations"))
     setting_flags += " --descent-iterations " + std::to_string(settings.descent.max_iterations);
+  if (progressive) setting_flags += " --progressive";
 
   std::string list;
   for (uint32_t n : sizes) list += (list.empty() ? "" : " ") + std::to_string(n);
@@ -132,13 +144,30 @@ int bake(int argc, char** argv) {
                                                {"memory", settings.descent.memory}}},
                                   {"device", device.name()},
                                   {"tool_version", kVersion}};
+  const PrefixWeights& pw = progressive_options.weights;
+  nlohmann::json progressive_json = {{"method", "progressive"},
+                                     {"first_level", progressive_options.first_level},
+                                     {"growth", progressive_options.growth},
+                                     {"candidates", progressive_options.candidates},
+                                     {"reorder_passes", progressive_options.reorder_passes},
+                                     {"weights", {{"min_prefix", pw.min_prefix}, {"every_prefix", pw.every_prefix},
+                                                  {"power_of_two", pw.power_of_two}, {"full_set", pw.full_set}}},
+                                     {"seed", progressive_options.seed},
+                                     {"descent", {{"method", "lbfgs-double"},
+                                                  {"max_iterations", progressive_options.descent.max_iterations},
+                                                  {"objective_stall", progressive_options.descent.objective_stall},
+                                                  {"memory", progressive_options.descent.memory}}},
+                                     {"tool_version", kVersion}};
 
   // Every table the directory holds now: kept unless re-baked below. A damaged one is
   // reported and re-baked if its size was asked for; otherwise the bake stops, since
   // rewriting the manifest without it would drop it silently.
-  std::map<uint32_t, TableSetEntry> tables;
-  std::map<uint32_t, bool> current;
-  const std::set<uint32_t> wanted(sizes.begin(), sizes.end());
+  // Keyed by (N, progressive): a plain and a progressive table of one size live side by side.
+  using Key = std::pair<uint32_t, bool>;
+  std::map<Key, TableSetEntry> tables;
+  std::map<Key, bool> current;
+  std::set<Key> wanted;
+  for (uint32_t n : sizes) wanted.insert({n, progressive});
   std::string manifest_path = dir + "/" + kManifestName;
   if (std::filesystem::exists(manifest_path)) {
     Manifest m;
@@ -154,7 +183,7 @@ int bake(int argc, char** argv) {
       if (!problems.empty()) {
         std::fprintf(stderr, "sbn-bake: N=%u (%s) is DAMAGED: %s%s\n", e.n, e.name.c_str(), problems[0].c_str(),
                      problems.size() > 1 ? (" (+" + std::to_string(problems.size() - 1) + " more)").c_str() : "");
-        if (wanted.count(e.n))
+        if (wanted.count({e.n, e.progressive}))
           std::fprintf(stderr, "sbn-bake: N=%u will be re-baked\n", e.n);
         else
           unwanted += (unwanted.empty() ? "" : ", ") + std::to_string(e.n);
@@ -162,11 +191,12 @@ int bake(int argc, char** argv) {
       }
       TableLoad load = load_table(dir + "/" + e.bin);
       TableSetEntry b;
-      b.table = Table{e.n, e.qs, e.energy, e.law, load.table.encoding, load.table.xyz, e.name};
+      b.table = Table{e.n, e.qs, e.energy, e.law, load.table.encoding, load.table.xyz, e.name, e.progressive};
       b.tuning = e.tuning;
       b.command = e.command;
-      tables[e.n] = b;
-      current[e.n] = e.tuning.value("settings", nlohmann::json()) == settings_json;
+      tables[{e.n, e.progressive}] = b;
+      current[{e.n, e.progressive}] =
+          e.tuning.value("settings", nlohmann::json()) == (e.progressive ? progressive_json : settings_json);
     }
     if (!unwanted.empty())
       throw UsageError("damaged table(s) N=" + unwanted + " in " + out + " are not in --sizes; add them to --sizes " +
@@ -183,9 +213,48 @@ int bake(int argc, char** argv) {
   int failures = 0;
   for (size_t idx = 0; idx < sizes.size(); ++idx) {
     uint32_t n = sizes[idx];
-    if (!force && current[n]) {
+    if (!force && current[{n, progressive}]) {
       std::fprintf(stderr, "[%zu/%zu] N=%u current, kept (--force re-bakes)\n", idx + 1, sizes.size(), n);
       work_done += cost(n);
+      continue;
+    }
+    if (progressive) {
+      std::map<uint32_t, double> standalone;  // the plain tables beside it, for the prefix ratios
+      for (const auto& [key, entry] : tables)
+        if (!key.second) standalone[key.first] = entry.table.energy;
+      progressive_options.log = [&](const std::string& line) {
+        std::fprintf(stderr, "[%zu/%zu] N=%u progressive %s\n", idx + 1, sizes.size(), n, line.c_str());
+      };
+      ProgressiveBake pb = bake_progressive(n, progressive_options, standalone);
+      double fib = energy(fibonacci_points(n));
+      work_done += cost(n);
+      const nlohmann::json& pre = pb.tuning["prefixes"];
+      std::fprintf(stderr, "[%zu/%zu] N=%u progressive E=%.6e (optimum ratio %.5f; prefixes k >= %u: worst %.4f at k=%u, "
+                   "median %.4f) %.1fs\n", idx + 1, sizes.size(), n, pb.energy, pb.energy / conjectured_optimal_energy(n),
+                   pre["from_k"].get<uint32_t>(), pre["worst_ratio_to_optimum"].get<double>(),
+                   pre["worst_k"].get<uint32_t>(), pre["median_ratio_to_optimum"].get<double>(), pb.seconds);
+      if (!(pb.energy < fib)) {
+        std::fprintf(stderr, "sbn-bake: N=%u: progressive energy %.6e is not below spherical Fibonacci's %.6e; not "
+                     "written\n", n, pb.energy, fib);
+        ++failures;
+        continue;
+      }
+      TableSetEntry b;
+      b.table.n = n;
+      b.table.qs = 0;  // no dynamics: the descent has no charge
+      b.table.law = "chord";
+      b.table.progressive = true;
+      for (const auto& p : pb.points) b.table.xyz.insert(b.table.xyz.end(), {float(p.x), float(p.y), float(p.z)});
+      b.table.energy = pb.energy;
+      b.tuning = pb.tuning;
+      b.tuning["settings"] = progressive_json;
+      b.tuning["fibonacci_energy"] = fib;
+      b.tuning["stages"] = nlohmann::json::array({{{"stage", "progressive-descent"}, {"method", "lbfgs-double"}}});
+      b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out + setting_flags;
+      tables[{n, true}] = b;
+      std::vector<TableSetEntry> all;
+      for (const auto& [k, v] : tables) all.push_back(v);
+      write_table_set(dir, all, opts);
       continue;
     }
     auto progress = [&](const Candidate& c) {
@@ -258,7 +327,7 @@ int bake(int argc, char** argv) {
                 {"fibonacci_energy", fib},
                 {"candidates", tried}};
     b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out + setting_flags;
-    tables[n] = b;
+    tables[{n, false}] = b;
     // Written after every size: an interrupted bake keeps what it finished.
     std::vector<TableSetEntry> all;
     for (const auto& [k, v] : tables) all.push_back(v);

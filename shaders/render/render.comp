@@ -20,6 +20,8 @@ layout(constant_id = 1) const bool TEXTURES = true;   // fetch base colour textu
 layout(constant_id = 2) const bool ROTATE = false;    // seeded random rotation of the set (per pixel or global)
 layout(constant_id = 3) const uint STACK_SIZE = 64;   // BVH traversal stack (BVH depth + 1)
 layout(constant_id = 4) const bool WEIGHTED = false;  // directions and weights from binding 9, not the table
+// The first SAMPLE_COUNT points of the table, 0: all RT_N (a progressive table's prefixes).
+layout(constant_id = 5) const uint SAMPLE_COUNT = 0u;
 
 layout(push_constant) uniform Push {
   vec4 eye;      // camera position; w: ray offset along the geometric normal
@@ -256,7 +258,7 @@ void main() {
       sum += (WEIGHTED ? quad[2u * k + 1u].rgb * pc.forward.w : env(w)) * c;
     }
     // albedo / pi * (4 pi / N) = albedo * 4 / N; the quadrature's weights hold the solid angle.
-    L = WEIGHTED ? albedo * (1.0 / kPi) * sum : albedo * (4.0 / float(RT_N)) * sum;
+    L = WEIGHTED ? albedo * (1.0 / kPi) * sum : albedo * (4.0 / float(SAMPLE_COUNT > 0u ? SAMPLE_COUNT : uint(RT_N))) * sum;
   }
   vec4 previous = first ? vec4(0.0) : pixels[pixel];
   pixels[pixel] = vec4(previous.rgb + L, alpha);

@@ -24,7 +24,9 @@ const char* kHelp =
     "PREFIX.png (tone-mapped). Prints one summary line.\n"
     "\n"
     "  --samples N          directions: a size the build made tables for (default 32)\n"
-    "  --set S              sbn (default), fibonacci, hammersley, sobol, lp, random\n"
+    "  --set S              sbn (default), fibonacci, hammersley, sobol, lp, random, or\n"
+    "                       sbn-progressive: the first N points of one progressive table, any N\n"
+    "                       up to its size (docs/progressive.md)\n"
     "  --reference          the reference: a quadrature of the environment map itself\n"
     "                       (every texel, bright ones split into sub-texels; docs/rendering.md)\n"
     "  --reference-directions K  its directions (default 16384)\n"
@@ -79,6 +81,7 @@ int render_main(int argc, char** argv) {
   ro.seed = uint32_t(args.integer("seed", 1, 0, UINT32_MAX));
   ro.env_intensity = float(args.number("env-intensity", 1.0, 0.0, 1e6));
   ro.samples_per_dispatch = uint32_t(args.integer("samples-per-dispatch", 0, 0, 1u << 20));
+  if (table && table->progressive) ro.sample_count = uint32_t(args.integer("samples", 32, 1, 1u << 20));
   const float exposure = float(args.number("exposure", 1.0, 0.0, 1e6));
   const std::string prefix = args.get("out", "");
   check_output_prefix(prefix);  // before a render that can take minutes
@@ -104,8 +107,8 @@ int render_main(int argc, char** argv) {
            " sub-texels, built in " + std::to_string(quadrature_seconds).substr(0, 5) + " s";
   } else {
     r = renderer.render(*table, ro);
-    n = table->n;
-    name = table->name;
+    n = ro.sample_count ? ro.sample_count : table->n;
+    name = table->progressive ? std::string(table->name) + " first " + std::to_string(n) : std::string(table->name);
     path = table->in_buffer ? "storage buffer" : "const array";
   }
   write_output_pair(prefix, encode_exr(r.image), encode_png(r.image, exposure));

@@ -124,7 +124,11 @@ Features Renderer::features() const { return scene_features(scene_, bvh_); }
 RenderResult Renderer::render(const TableVariant& table, const RenderOptions& o) {
   auto table_buffer = upload(device_, table.xyz, table.in_buffer ? size_t(table.n) * 12 : 0);
   auto no_quadrature = upload(device_, nullptr, 0);
-  return run(table.spirv, table.spirv_bytes, table.n, *table_buffer, *no_quadrature, false, o);
+  if (o.sample_count > table.n)
+    throw std::invalid_argument(std::string(table.name) + " has " + std::to_string(table.n) + " points, not " +
+                                std::to_string(o.sample_count));
+  return run(table.spirv, table.spirv_bytes, o.sample_count ? o.sample_count : table.n, *table_buffer,
+             *no_quadrature, false, o);
 }
 
 RenderResult Renderer::render(const Quadrature& q, const RenderOptions& o) {
@@ -159,9 +163,9 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
   Buffer out(device_, pixels * 16);
   Buffer counts(device_, pixels * 16);  // (visibility rays, texture fetches, loop iterations, 0) per pixel
 
-  // Specialization constant ids 0..4 of render.comp.
+  // Specialization constant ids 0..5 of render.comp.
   std::vector<uint32_t> spec = {f.front_occlusion ? 1u : 0u, f.textures ? 1u : 0u, o.rotate ? 1u : 0u,
-                                std::max(2u, f.stack_size), weighted ? 1u : 0u};
+                                std::max(2u, f.stack_size), weighted ? 1u : 0u, weighted ? 0u : o.sample_count};
   auto& cached = pipelines_[{spirv, spec}];
   if (!cached) cached = std::make_unique<ComputePipeline>(device_, spirv, spirv_bytes, kBindings, sizeof(Push), spec);
   ComputePipeline& pipeline = *cached;

@@ -28,6 +28,7 @@ struct RenderOptions {
   uint32_t seed = 1;            // rotation seed (same seed, same image)
   float env_intensity = 1.0f;   // scales the environment
   uint32_t samples_per_dispatch = 0;    // 0: about 2^24 / pixels, 1..64
+  uint32_t sample_count = 0;            // the table's first K points; 0: all (progressive tables: any K)
   std::optional<Features> features;     // default: scene_features (tests force full_features)
   std::optional<Camera> camera;         // default: the scene's, else frame_scene
 };

@@ -19,6 +19,7 @@ struct TableVariant {
   const uint32_t* spirv;
   size_t spirv_bytes;
   const char* header;  // the table header the shader was compiled with (absolute path)
+  bool progressive = false;  // every prefix is a good set: renders any sample count up to n
 };
 
 const std::vector<TableVariant>& table_variants();
@@ -26,6 +27,8 @@ const std::vector<TableVariant>& table_variants();
 // The variant for (set, n) on the path the header chooses (buffer_path: the variant
 // compiled with SBN_CONST_ARRAY_MAX_N 0, built for tests). Throws std::invalid_argument
 // naming the sets and sizes that exist.
+// A progressive set ("sbn-progressive") matches the smallest of its tables with at least n
+// points; render it with RenderOptions::sample_count = n.
 const TableVariant& find_variant(const std::string& set, uint32_t n, bool buffer_path = false);
 
 }  // namespace sbn::render

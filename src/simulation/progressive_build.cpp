@@ -52,6 +52,13 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
       insert_in_gaps(b.points, size - uint32_t(b.points.size()), o.candidates, o.seed + level);
     ProgressiveResult r = descend_progressive(b.points, prefix_weights(size, o.weights), settings);
     b.points = std::move(r.points);
+    for (uint32_t pass = 0; pass < o.reorder_passes && level > 0; ++pass) {
+      order_tail_by_elimination(b.points, sizes[level - 1]);
+      ProgressiveResult again = descend_progressive(b.points, prefix_weights(size, o.weights), settings);
+      b.points = std::move(again.points);
+      r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
+      r.objective_after = again.objective_after, r.stop = again.stop;
+    }
     ProgressiveLevel l{size, r.iterations, r.evaluations, r.stop, r.objective_before, r.objective_after, r.seconds};
     b.levels.push_back(l);
     if (o.log) {
@@ -60,6 +67,18 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
                     l.objective_before, l.objective_after, l.iterations, l.stop.c_str(), l.seconds);
       o.log(line);
     }
+  }
+  for (uint32_t pass = 0; pass < o.final_passes && sizes.size() > 1; ++pass) {
+    for (size_t level = 1; level < sizes.size(); ++level) {
+      Points prefix(b.points.begin(), b.points.begin() + sizes[level]);
+      order_tail_by_elimination(prefix, sizes[level - 1]);
+      std::copy(prefix.begin(), prefix.end(), b.points.begin());
+    }
+    ProgressiveResult r = descend_progressive(b.points, prefix_weights(n, o.weights), settings);
+    b.points = std::move(r.points);
+    ProgressiveLevel l{n, r.iterations, r.evaluations, "final pass: " + r.stop, r.objective_before, r.objective_after,
+                       r.seconds};
+    b.levels.push_back(l);
   }
   b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return b;
@@ -88,6 +107,31 @@ Points order_by_elimination(const Points& points) {
       if (!gone[i]) row[i] -= glm::length(points[i] - points[pick]);
   }
   return Points(reversed.rbegin(), reversed.rend());
+}
+
+}  // namespace sbn
+
+namespace sbn {
+
+void order_tail_by_elimination(Points& points, size_t first) {
+  const size_t n = points.size();
+  if (first >= n) return;
+  std::vector<double> row(n, 0.0);  // for tail points: sum of chords to the points still in the set
+  for (size_t i = first; i < n; ++i)
+    for (size_t j = 0; j < n; ++j)
+      if (i != j) row[i] += glm::length(points[i] - points[j]);
+  std::vector<bool> gone(n, false);
+  Points reversed;
+  for (size_t left = n - first; left > 0; --left) {
+    size_t pick = n;
+    for (size_t i = first; i < n; ++i)
+      if (!gone[i] && (pick == n || row[i] < row[pick])) pick = i;
+    gone[pick] = true;
+    reversed.push_back(points[pick]);
+    for (size_t i = first; i < n; ++i)
+      if (!gone[i]) row[i] -= glm::length(points[i] - points[pick]);
+  }
+  for (size_t i = 0; i < reversed.size(); ++i) points[n - 1 - i] = reversed[i];
 }
 
 }  // namespace sbn

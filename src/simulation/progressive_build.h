@@ -17,6 +17,8 @@ struct ProgressiveOptions {
   double growth = 2.0;        // each level this many times the last (rounded up)
   uint64_t seed = 1;          // of the first level's random start and of the insertion candidates
   uint32_t candidates = 8;    // random candidates per inserted point; the farthest from the set wins
+  uint32_t reorder_passes = 0;  // per level: reorder the new points by elimination, descend again
+  uint32_t final_passes = 0;    // at the end: reorder every level's points by elimination, descend again
   PrefixWeights weights;
   ProgressiveSettings descent;  // per level (on_iteration is ignored)
   std::function<void(const std::string&)> log;  // one line per level, if set
@@ -49,5 +51,9 @@ namespace sbn {
 // removal leaves the lowest eq. 4 energy (the one with the smallest sum of chords to the
 // rest, the most crowded), and returns the points in reverse order of removal. O(N^2).
 Points order_by_elimination(const Points& points);
+
+// The same for the points from index `first` on, the ones before staying first and in order:
+// the removal that leaves the lowest energy is taken among the later points only.
+void order_tail_by_elimination(Points& points, size_t first);
 
 }  // namespace sbn

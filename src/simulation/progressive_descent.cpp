@@ -17,7 +17,9 @@ std::vector<double> prefix_weights(size_t n, const PrefixWeights& w) {
   std::vector<double> out(n, 0.0);
   double others = 0;
   for (size_t k = std::max<size_t>(w.min_prefix, 1); k <= n; ++k) {
-    out[k - 1] = w.every_prefix + ((k & (k - 1)) == 0 ? w.power_of_two : 0.0);
+    // A power of two weighs like a share of the in-between prefixes before it, so the
+    // balance is the same at every scale (a fixed extra would fade as the levels grow).
+    out[k - 1] = w.every_prefix + ((k & (k - 1)) == 0 ? w.power_of_two * double(k / 2) : 0.0);
     others += out[k - 1];
   }
   if (n > 0) out[n - 1] += w.full_set * others;

@@ -16,8 +16,8 @@ namespace sbn {
 struct PrefixWeights {
   uint32_t min_prefix = 16;   // prefixes below this carry no weight
   double every_prefix = 1.0;  // weight of each k in [min_prefix, N]
-  double power_of_two = 0.0;  // extra weight at k = 2^m
-  double full_set = 0.0;      // extra weight at k = N, as a share of all the other weight
+  double power_of_two = 0.0;  // extra weight at k = 2^m, times the k/2 prefixes since 2^(m-1)
+  double full_set = 0.0;      // extra weight at k = N, as a share of all the prefixes' weight above
 };
 
 // Weight w_k per prefix size k (index k - 1), zero below min_prefix.

@@ -69,6 +69,7 @@ std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> t
                        {"command", command},
                        {"tool_version", options.tool_version},
                        {"tuning", b.tuning}});
+    if (t.progressive) entries.back()["progressive"] = true;  // absent for plain tables: their bytes stay as they were
     files[name + ".bin"] = std::move(bin);
     files[name + ".h"] = std::move(header);
     plain.push_back(t);
@@ -241,6 +242,10 @@ Manifest parse_manifest(const std::string& bytes) {
       t.command = text(e, "command", w);
       t.tool_version = text(e, "tool_version", w);
       t.tuning = member(e, "tuning", w);
+      if (e.contains("progressive")) {
+        if (!e["progressive"].is_boolean()) throw std::runtime_error(w + ": 'progressive' must be true or false");
+        t.progressive = e["progressive"].get<bool>();
+      }
       if (!t.tuning.is_object()) throw std::runtime_error(w + ": 'tuning' must be an object");
       m.tables.push_back(std::move(t));
     }
@@ -328,6 +333,9 @@ void verify_header_macros(const std::string& header, const ManifestEntry& e, con
     ++points;
   if (points != 2) bad("has " + std::to_string(points) + " #define " + M + "_POINT(i), expected 2 (GLSL)");
   if (!define_value(header, M + "_BUFFER", &v)) bad("has no #define " + M + "_BUFFER (GLSL)");
+  const bool says_progressive = define_value(header, M + "_PROGRESSIVE", &v) && v == "1";
+  if (says_progressive != e.progressive)
+    bad(e.progressive ? "has no #define " + M + "_PROGRESSIVE 1" : "says PROGRESSIVE, manifest says it is not");
 }
 
 // Problems with one listed table, each line prefixed with the file it concerns.
@@ -350,6 +358,8 @@ void verify_entry(int dirfd, const ManifestEntry& e, std::vector<std::string>& o
   if (t.n != e.n) out.push_back(e.bin + ": N is " + std::to_string(t.n) + ", manifest says " + std::to_string(e.n));
   if (t.qs != e.qs) out.push_back(e.bin + ": qs is " + double_literal(t.qs) + ", manifest says " + double_literal(e.qs));
   if (encoding_name(t.encoding) != e.encoding) out.push_back(e.bin + ": encoding differs from the manifest's");
+  if (bool(t.flags & kTableFlagProgressive) != e.progressive)
+    out.push_back(e.bin + (e.progressive ? ": not flagged progressive, manifest says it is" : ": flagged progressive, manifest says it is not"));
   if (t.checksum != e.checksum)
     out.push_back(e.bin + ": checksum " + hex64(t.checksum) + ", manifest says " + hex64(e.checksum));
   try {

@@ -8,13 +8,13 @@
 
 namespace sbn {
 
-std::string default_table_name(uint32_t n) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "sbn_%04u", n);
+std::string default_table_name(uint32_t n, bool progressive) {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, progressive ? "sbn_progressive_%04u" : "sbn_%04u", n);
   return buf;
 }
 
-std::string table_name(const Table& table) { return table.name.empty() ? default_table_name(table.n) : table.name; }
+std::string table_name(const Table& table) { return table.name.empty() ? default_table_name(table.n, table.progressive) : table.name; }
 
 const char* encoding_name(Encoding encoding) { return encoding == Encoding::Oct32 ? "oct32" : "float32"; }
 

@@ -15,11 +15,13 @@ struct Table {
   std::string law;      // force law name, e.g. "inverse-square"
   Encoding encoding = Encoding::Float32;
   std::vector<float> xyz;  // 3n floats, unit vectors
-  std::string name;        // file stem and symbol prefix; empty = default_table_name(n)
+  std::string name;        // file stem and symbol prefix; empty = default_table_name(n, progressive)
+  bool progressive = false;  // every prefix is a good set of its own size (docs/progressive.md)
 };
 
 // "sbn_0256": zero-padded to 4 digits so file listings sort by N up to 9999.
-std::string default_table_name(uint32_t n);
+// "sbn_progressive_4096" for a progressive table.
+std::string default_table_name(uint32_t n, bool progressive = false);
 std::string table_name(const Table& table);
 const char* encoding_name(Encoding encoding);
 // Parses "float32" or "oct32"; throws std::invalid_argument.

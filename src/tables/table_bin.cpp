@@ -49,7 +49,7 @@ std::string encode_table_bin(const Table& t) {
   put_u32(out, kTableEndianMarker);
   put_u32(out, uint32_t(t.encoding));
   put_u32(out, t.n);
-  put_u32(out, 0);  // reserved
+  put_u32(out, t.progressive ? kTableFlagProgressive : 0u);  // flags
   put_f64(out, t.qs);
   put_u64(out, payload.size());
   put_u64(out, fnv1a64(payload.data(), payload.size()));

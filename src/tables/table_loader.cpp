@@ -128,10 +128,12 @@ TableLoad parse_table(const void* data, size_t size) {
   if (header_sum != stored_header_sum)
     return fail(TableError::HeaderChecksumMismatch, "header checksum mismatch: stored " + hex64(stored_header_sum) +
                                                         ", computed " + hex64(header_sum));
-  uint32_t encoding = u32_at(p + 12), n = u32_at(p + 16), reserved = u32_at(p + 20);
+  uint32_t encoding = u32_at(p + 12), n = u32_at(p + 16), flags = u32_at(p + 20);
   size_t per_point = bytes_per_point(encoding);
   if (per_point == 0) return fail(TableError::UnsupportedEncoding, "unsupported encoding " + std::to_string(encoding));
-  if (reserved != 0) return fail(TableError::BadReserved, "reserved field is " + std::to_string(reserved) + ", not 0");
+  if ((flags & ~kTableKnownFlags) != 0)
+    return fail(TableError::BadReserved, "flags field is " + hex32(flags) + ": unknown bits (known: " +
+                                             hex32(kTableKnownFlags) + ", progressive)");
   if (n == 0 || n > kTableMaxN)
     return fail(TableError::BadCount, "N = " + std::to_string(n) + " is out of range 1.." + std::to_string(kTableMaxN));
   double qs = f64_at(p + 24);
@@ -159,6 +161,7 @@ TableLoad parse_table(const void* data, size_t size) {
   LoadedTable& t = r.table;
   t.n = n;
   t.qs = qs;
+  t.flags = flags;
   t.encoding = Encoding(encoding);
   t.checksum = sum;
   t.payload.assign(payload, payload + payload_bytes);

@@ -14,6 +14,10 @@ inline constexpr uint32_t kTableVersion = 1;
 inline constexpr uint32_t kTableEndianMarker = 0x01020304u;  // stored little-endian: 04 03 02 01
 inline constexpr size_t kTableHeaderBytes = 56;
 inline constexpr uint32_t kTableMaxN = 1u << 20;
+// Bits of the header's flags word (bytes 20..23; it was "reserved, 0" before progressive
+// tables, so every older file reads as flags 0).
+inline constexpr uint32_t kTableFlagProgressive = 1u;  // every prefix is a good set (docs/progressive.md)
+inline constexpr uint32_t kTableKnownFlags = kTableFlagProgressive;
 // A stored point whose length is off 1 by more than this is rejected (float32 rounding
 // of a unit vector is ~1e-7; oct32 decodes to unit length up to float rounding).
 inline constexpr double kTableUnitTolerance = 1e-5;
@@ -35,7 +39,7 @@ enum class TableError {
   UnsupportedVersion,      // version other than kTableVersion
   HeaderChecksumMismatch,  // FNV-1a of header bytes 0..47 differs from the stored one
   UnsupportedEncoding,     // encoding field is not a known Encoding
-  BadReserved,             // reserved field is not 0
+  BadReserved,             // flags field has bits this loader does not know
   BadCount,                // N is 0 or above kTableMaxN
   SizeMismatch,            // payload byte count is not N * bytes_per_point(encoding)
   TrailingBytes,           // file is longer than header + payload
@@ -51,6 +55,7 @@ struct LoadedTable {
   uint32_t n = 0;
   double qs = 0.0;
   Encoding encoding = Encoding::Float32;
+  uint32_t flags = 0;            // kTableFlag* bits
   uint64_t checksum = 0;         // FNV-1a 64 of the payload, as stored and verified
   std::vector<uint8_t> payload;  // stored bytes, exactly what a storage buffer expects
   std::vector<float> xyz;        // 3n floats, decoded

@@ -7,7 +7,7 @@ set(SBN_TABLES_TEST_DEFS
   SBN_TABLES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../src/tables")
 
 add_executable(sbn_tables_tests test_bin.cpp test_header.cpp test_manifest.cpp test_oct32.cpp test_cli.cpp
-               test_transaction.cpp test_export.cpp test_loader_c.cpp)
+               test_transaction.cpp test_export.cpp test_loader_c.cpp progressive_table_test.cpp)
 target_link_libraries(sbn_tables_tests PRIVATE sbn_table_manifest GTest::gtest_main)
 target_compile_definitions(sbn_tables_tests PRIVATE ${SBN_TABLES_TEST_DEFS})
 add_dependencies(sbn_tables_tests sbn-table)

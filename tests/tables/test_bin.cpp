@@ -167,9 +167,10 @@ TEST(Loader, RejectsUnknownEncodingAndReserved) {
   reseal_header(b);
   EXPECT_EQ(parse(b).error, TableError::UnsupportedEncoding);
   b = encode_table_bin(fibonacci_table(16));
-  put_u32(b, 20, 1);
+  put_u32(b, 20, 2);  // bit 0 is progressive; bit 1 is unknown
   reseal_header(b);
   EXPECT_EQ(parse(b).error, TableError::BadReserved);
+  EXPECT_EQ(parse(b).message, "flags field is 0x00000002: unknown bits (known: 0x00000001, progressive)");
 }
 
 TEST(Loader, RejectsNonUnitPoint) {

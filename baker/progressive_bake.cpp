@@ -1,0 +1,86 @@
+#include "progressive_bake.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "metrics/energy.h"
+#include "metrics/prefix_energy.h"
+#include "metrics/structure.h"
+
+namespace sbn {
+
+ProgressiveOptions default_progressive_options() {
+  ProgressiveOptions o;
+  o.first_level = 16;
+  o.reorder_passes = 1;
+  o.weights.min_prefix = 16;
+  o.weights.every_prefix = 1;
+  o.weights.power_of_two = 4;
+  o.weights.full_set = 0.25;
+  o.descent.max_iterations = 500;  // per descent; more changes the prefixes by < 0.5% (docs/progressive.md)
+  return o;
+}
+
+nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, double>& standalone) {
+  const uint32_t n = uint32_t(points.size());
+  std::vector<double> e = prefix_energies(points);
+  const uint32_t from = std::min<uint32_t>(16, n);
+  std::vector<double> ratios;
+  double worst = 0;
+  uint32_t worst_k = from;
+  for (uint32_t k = from; k <= n; ++k) {
+    double r = e[k - 1] / conjectured_optimal_energy(k);
+    ratios.push_back(r);
+    if (r > worst) worst = r, worst_k = k;
+  }
+  std::vector<double> sorted = ratios;
+  std::sort(sorted.begin(), sorted.end());
+  nlohmann::json checkpoints = nlohmann::json::array();
+  std::vector<uint32_t> ks;
+  for (uint32_t k = from; k < n; k *= 2) ks.push_back(k);
+  ks.push_back(n);
+  bool all_free = true;
+  for (uint32_t k : ks) {
+    Points prefix(points.begin(), points.begin() + k);
+    StructureReport st = measure_structure(prefix);
+    all_free = all_free && !st.structured;
+    nlohmann::json c = {{"k", k},
+                        {"energy", e[k - 1]},
+                        {"ratio_to_optimum", e[k - 1] / conjectured_optimal_energy(k)},
+                        {"spectral_roughness", st.roughness},
+                        {"roughness_judged", st.roughness_judged},
+                        {"verdict", st.verdict}};
+    if (auto it = standalone.find(k); it != standalone.end()) c["ratio_to_standalone"] = e[k - 1] / it->second;
+    checkpoints.push_back(c);
+  }
+  return {{"from_k", from},
+          {"worst_ratio_to_optimum", worst},
+          {"worst_k", worst_k},
+          {"median_ratio_to_optimum", sorted[sorted.size() / 2]},
+          {"checkpoints_structure_free", all_free},
+          {"checkpoints", checkpoints}};
+}
+
+ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
+                                 const std::map<uint32_t, double>& standalone) {
+  auto t0 = std::chrono::steady_clock::now();
+  ProgressiveBuild b = build_progressive(n, options);
+  ProgressiveBake out;
+  for (const auto& p : b.points) out.points.push_back(glm::dvec3(glm::vec3(p)));  // as stored
+  out.energy = energy(out.points);
+  nlohmann::json levels = nlohmann::json::array();
+  auto ms = [](double sec) { return std::round(sec * 1000) / 1000; };
+  for (const auto& l : b.levels)
+    levels.push_back({{"size", l.size}, {"iterations", l.iterations}, {"evaluations", l.evaluations}, {"stop", l.stop},
+                      {"objective_before", l.objective_before}, {"objective_after", l.objective_after},
+                      {"seconds", ms(l.seconds)}});
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out.tuning = {{"method", "hierarchical insertion + prefix-weighted eq. 4 descent"},
+                {"levels", levels},
+                {"prefixes", prefix_report(out.points, standalone)},
+                {"seconds", ms(out.seconds)}};
+  return out;
+}
+
+}  // namespace sbn

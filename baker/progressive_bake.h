@@ -1,0 +1,32 @@
+#pragma once
+// sbn-bake --progressive: one table per size whose every prefix is a good set
+// (simulation/progressive_build.h), and the prefix measurements the manifest stores.
+#include <cstdint>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "sets/point_set.h"
+#include "simulation/progressive_build.h"
+
+namespace sbn {
+
+// The bake's choice on the trade-off between the full set and its prefixes (docs/progressive.md).
+ProgressiveOptions default_progressive_options();
+
+struct ProgressiveBake {
+  Points points;          // float32-rounded unit vectors, in table order
+  double energy = 0;      // eq. 4 of all N points, as stored
+  nlohmann::json tuning;  // levels, prefix ratios, structure of the prefixes
+  double seconds = 0;
+};
+
+// standalone: energies of plain tables by size (for the ratio of each power-of-two prefix
+// to the best single set of its size); sizes without one are reported without that ratio.
+ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
+                                 const std::map<uint32_t, double>& standalone);
+
+// The prefix report for an ordered set: worst and median ratio of E_k to 0.8936 k^-3/4 over
+// k = 16..N, and per power of two k (and N) the energy, both ratios and the structure verdict.
+nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, double>& standalone);
+
+}  // namespace sbn
