@@ -173,7 +173,8 @@ int bake(int argc, char** argv) {
                        "to re-bake them (nothing was changed)");
   }
 
-  TableSetOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion};
+  TableSetOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion,
+                       "spherical blue noise"};
   auto t0 = Clock::now();
   // Cost model for the time-left estimate: the all-pairs work, plus a fixed cost per size
   // (pipeline creation and shader compilation) worth about 450^2 pairs.

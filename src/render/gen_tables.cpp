@@ -82,9 +82,10 @@ int run(int argc, char** argv) {
     sbn::TableSetEntry b;
     b.table = std::move(t);
     b.tuning = {{"set", set}, {"seed", seed}};
+    b.kind = set;  // "32 fibonacci points on the unit sphere"
     tables.push_back(std::move(b));
   }
-  auto files = sbn::format_table_set(std::move(tables), {command, "sbn-render-tables 0.1.0"});
+  auto files = sbn::format_table_set(std::move(tables), {command, "sbn-render-tables 0.1.0", "peer-set"});
   const std::filesystem::path dir(args.get("out", ""));
   std::filesystem::create_directories(dir);
   int written = 0;

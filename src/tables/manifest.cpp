@@ -44,6 +44,7 @@ void check_text(const std::string& what, const std::string& s) {
 
 std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> tables, const TableSetOptions& options) {
   check_text("tool version", options.tool_version);
+  const std::string tool = options.tool_version.substr(0, options.tool_version.find(' '));
   std::sort(tables.begin(), tables.end(), [](const TableSetEntry& a, const TableSetEntry& b) {
     return a.table.n != b.table.n ? a.table.n < b.table.n : table_name(a.table) < table_name(b.table);
   });
@@ -54,7 +55,8 @@ std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> t
     const Table& t = b.table;
     const std::string name = table_name(t), command = b.command.empty() ? options.command : b.command;
     if (files.count(name + ".bin")) throw std::invalid_argument("two tables are named '" + name + "'");
-    std::string bin = encode_table_bin(t), header = format_table_header(t, command);
+    std::string bin = encode_table_bin(t),
+                header = format_table_header(t, {tool, b.kind.empty() ? options.kind : b.kind, command});
     if (!b.tuning.is_object()) throw std::invalid_argument("table " + name + ": tuning must be a JSON object");
     entries.push_back({{"name", name},
                        {"n", t.n},
@@ -73,7 +75,7 @@ std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> t
     files[name + ".h"] = std::move(header);
     plain.push_back(t);
   }
-  std::string index = format_index_header(plain, options.command);
+  std::string index = format_index_header(plain, {tool, options.kind, options.command});
   json manifest = {{"format", "sbn-table-manifest"},
                    {"format_version", 1},
                    {"command", options.command},

@@ -11,15 +11,18 @@
 
 namespace sbn {
 
+// One table of a set and what the manifest records with it.
 struct TableSetEntry {
   Table table;
   nlohmann::json tuning = nlohmann::json::object();  // free-form: candidates, iterations, seconds, device
   std::string command;                               // regenerating command; empty = TableSetOptions::command
+  std::string kind;                                  // what the points are; empty = TableSetOptions::kind
 };
 
 struct TableSetOptions {
   std::string command;       // regenerating command, written into every header and the manifest
-  std::string tool_version;  // e.g. "sbn-bake 0.1.0"
+  std::string tool_version;  // "<tool> <version>", e.g. "sbn-bake 0.1.0"; headers name the tool
+  std::string kind;          // what the points are, e.g. "spherical blue noise" (HeaderOrigin::kind)
 };
 
 inline constexpr const char* kManifestName = "manifest.json";

@@ -28,7 +28,7 @@ TEST(Cli, BadUsageIsOneLineAndExitTwo) {
 
 TEST(Cli, VerifyAcceptsGoodFilesAndRejectsBadOnes) {
   auto dir = scratch_dir();
-  write_table_set(dir.string(), {{fibonacci_table(64)}}, {"sbn-bake --out x", "sbn-bake test"});
+  write_table_set(dir.string(), {{fibonacci_table(64)}}, {"sbn-bake --out x", "sbn-bake test", "spherical blue noise"});
   std::string bin = (dir / "sbn_0064.bin").string(), manifest = (dir / "manifest.json").string(), out;
   EXPECT_EQ(run_command(tool() + " verify " + bin + " " + manifest, &out), 0) << out;
   EXPECT_NE(out.find(bin + ": ok (N=64, float32, checksum 0x"), std::string::npos) << out;

@@ -28,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 using Files = std::map<std::string, std::string>;
 
-const TableSetOptions kOptions = {"sbn-bake --out t", "sbn-bake test"};
+const TableSetOptions kOptions = {"sbn-bake --out t", "sbn-bake test", "spherical blue noise"};
 
 // The previous set: 32 and 64. The next one changes 32, keeps 64 and adds 48, so the write
 // has new files, unchanged files (hard-linked) and carried files (a user's README).

@@ -48,7 +48,7 @@ class TableShader : public VulkanTest {
   // Runs the shader for a baked N = 64 table; returns the floats it wrote and the .bin's.
   void run(Encoding encoding, bool buffer_path, std::vector<float>* got, std::vector<float>* want) {
     auto dir = scratch_dir();
-    write_table_set(dir.string(), {{fibonacci_table(kN, encoding)}}, {"sbn-bake --test", "sbn-bake test"});
+    write_table_set(dir.string(), {{fibonacci_table(kN, encoding)}}, {"sbn-bake --test", "sbn-bake test", "spherical blue noise"});
     TableLoad load = load_table((dir / "sbn_0064.bin").string());
     ASSERT_TRUE(load.ok()) << load.message;
     std::vector<uint32_t> spirv = compile(dir, shader(buffer_path));
