@@ -181,7 +181,7 @@ TEST(Features, ConvexSceneNeedsNoOcclusionFromFrontFaces) {
   EXPECT_TRUE(pf.textures);
 
   // An open bowl is convex too: from outside nothing lies in front of its faces (its inside,
-  // seen from the back, is traced whatever the features say: test_render.cpp).
+  // seen from the back, is traced whatever the features say: render_test.cpp).
   EXPECT_FALSE(scene_features(bowl_scene(), build_bvh(bowl_scene())).front_occlusion);
 }
 

@@ -209,7 +209,7 @@ namespace sbn::test {
 namespace {
 
 // Not run by ctest (DISABLED_): measures what the GLSL cut-off is based on. Run with
-//   build/tests/tables/sbn_tables_tests --gtest_also_run_disabled_tests --gtest_filter='*GlslCompileTime*'
+//   build/tests/tables/tables_tests --gtest_also_run_disabled_tests --gtest_filter='*GlslCompileTime*'
 TEST(Header, DISABLED_GlslCompileTime) {
   for (uint32_t n : {256u, 1024u, 2048u, 4096u}) {
     for (bool buffer : {false, true}) {
