@@ -44,16 +44,10 @@ set(SBN_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/proto)
 file(MAKE_DIRECTORY ${SBN_PROTO_OUT})
 set(SBN_PROTO_HEADERS)
 function(sbn_bench_shader source var)
-  set(in ${CMAKE_CURRENT_SOURCE_DIR}/proto/${source})
   set(out ${SBN_PROTO_OUT}/${var}.h)
-  add_custom_command(
-    OUTPUT ${out}
-    COMMAND Vulkan::glslangValidator -V --target-env vulkan1.2 --quiet -I${CMAKE_CURRENT_SOURCE_DIR}/proto
-            ${ARGN} --vn ${var} --depfile ${out}.d -o ${out} ${in}
-    DEPENDS ${in}
-    DEPFILE ${out}.d
-    COMMENT "glslang bench/proto/${source} ${ARGN}"
-    VERBATIM)
+  sbn_add_shader(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/proto/${source} OUTPUT ${out} VAR ${var}
+                 INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/proto DEFINES ${ARGN}
+                 COMMENT "glslang bench/proto/${source} ${ARGN}")
   set(SBN_PROTO_HEADERS ${SBN_PROTO_HEADERS} ${out} PARENT_SCOPE)
 endfunction()
 sbn_bench_shader(move.comp proto_move_spv)

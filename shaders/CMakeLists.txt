@@ -1,21 +1,13 @@
-# Compiles each compute shader to SPIR-V at build time and wraps it in a C header
-# (const uint32_t NAME[]), so binaries carry their shaders and look up no file at run time.
-# The depfile makes an edit to an #included .glsl rebuild the shaders that use it.
+# The simulation's compute shaders, each embedded as include/shaders/<name>.spv.h
+# (sbn_add_shader, cmake/sbn_shaders.cmake).
 set(SBN_SHADER_OUT ${CMAKE_CURRENT_BINARY_DIR}/include)
 file(MAKE_DIRECTORY ${SBN_SHADER_OUT}/shaders)
 
 function(sbn_embed_shader source var)
   get_filename_component(name ${source} NAME_WE)
-  set(in ${CMAKE_CURRENT_SOURCE_DIR}/${source})
   set(out ${SBN_SHADER_OUT}/shaders/${name}.spv.h)
-  add_custom_command(
-    OUTPUT ${out}
-    COMMAND Vulkan::glslangValidator -V --target-env vulkan1.2 --quiet
-            -I${CMAKE_CURRENT_SOURCE_DIR} --vn ${var} --depfile ${out}.d -o ${out} ${in}
-    DEPENDS ${in}
-    DEPFILE ${out}.d
-    COMMENT "glslang ${source}"
-    VERBATIM)
+  sbn_add_shader(SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/${source} OUTPUT ${out} VAR ${var}
+                 INCLUDES ${CMAKE_CURRENT_SOURCE_DIR} COMMENT "glslang ${source}")
   set(SBN_SHADER_HEADERS ${SBN_SHADER_HEADERS} ${out} PARENT_SCOPE)
 endfunction()
 

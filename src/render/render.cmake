@@ -1,7 +1,7 @@
 # sbn-render: QMC environment lighting that embeds the baked tables (docs/rendering.md).
 #
 # How the tables reach the shader: for every point set and size, shaders/render/render.comp
-# is compiled at build time (glslangValidator, like shaders/CMakeLists.txt) with a tiny
+# is compiled at build time (sbn_add_shader, cmake/sbn_shaders.cmake) with a tiny
 # generated wrapper "render_table.h" on its include path that #includes the table's
 # generated header (sbn_0064.h, fibonacci_0064.h, ...) and names its macros. SBN headers
 # come from the committed tables/ directory; sizes missing there are baked into the build
@@ -32,26 +32,27 @@ target_link_libraries(sbn_render_core PUBLIC sbn_util glm::glm
                       PRIVATE TinyGLTF::TinyGLTF OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
 
 # ---- the tables ----
-function(sbn_render_name out set n)
-  if(n LESS 10)
-    set(${out} "${set}_000${n}" PARENT_SCOPE)
-  elseif(n LESS 100)
-    set(${out} "${set}_00${n}" PARENT_SCOPE)
-  elseif(n LESS 1000)
-    set(${out} "${set}_0${n}" PARENT_SCOPE)
-  else()
-    set(${out} "${set}_${n}" PARENT_SCOPE)
+# The file stem of a table: sbn::table_name (src/tables/table.h) is the rule, "<set>_<N>" with
+# N zero-padded to 4 digits. CMake needs the names before any tool runs (custom command
+# outputs), so it spells the rule once more here; render tests check both agree.
+function(sbn_table_name out set n)
+  string(LENGTH "${n}" digits)
+  set(pad "")
+  if(digits LESS 4)
+    math(EXPR missing "4 - ${digits}")
+    string(REPEAT "0" ${missing} pad)
   endif()
+  set(${out} "${set}_${pad}${n}" PARENT_SCOPE)
 endfunction()
 
-add_executable(sbn-render-tables render/gen_tables.cpp)
+add_executable(sbn-render-tables cli/sbn_render_tables.cpp)
 target_link_libraries(sbn-render-tables PRIVATE sbn_table_manifest sbn_peers sbn_metrics sbn_args)
 
 set(_peer_headers)
 set(_variants)  # entries "name|set|n|include_dir|table|force_buffer"
 foreach(set IN LISTS SBN_RENDER_PEERS)
   foreach(n IN LISTS SBN_RENDER_SIZES)
-    sbn_render_name(t ${set} ${n})
+    sbn_table_name(t ${set} ${n})
     list(APPEND _peer_headers ${SBN_RENDER_GEN}/tables/${t}.h)
     list(APPEND _variants "${t}|${set}|${n}|${SBN_RENDER_GEN}/tables|${t}|0")
   endforeach()
@@ -59,12 +60,12 @@ endforeach()
 string(REPLACE ":" ";" _ref "${SBN_RENDER_REFERENCE}")
 list(GET _ref 0 _ref_set)
 list(GET _ref 1 _ref_n)
-sbn_render_name(_ref_table ${_ref_set} ${_ref_n})
+sbn_table_name(_ref_table ${_ref_set} ${_ref_n})
 list(APPEND _peer_headers ${SBN_RENDER_GEN}/tables/${_ref_table}.h)
 list(APPEND _variants "${_ref_table}|${_ref_set}|${_ref_n}|${SBN_RENDER_GEN}/tables|${_ref_table}|0")
 # The same small table forced onto the storage-buffer path, for the test that both paths agree.
 list(GET SBN_RENDER_SIZES 0 _first_n)
-sbn_render_name(_buf_table fibonacci ${_first_n})
+sbn_table_name(_buf_table fibonacci ${_first_n})
 list(APPEND _variants "${_buf_table}_buffer|fibonacci|${_first_n}|${SBN_RENDER_GEN}/tables|${_buf_table}|1")
 
 string(REPLACE ";" "," _sizes_csv "${SBN_RENDER_SIZES}")
@@ -81,7 +82,7 @@ add_custom_command(
 set(_bake_sizes)
 set(_bake_headers)
 foreach(n IN LISTS SBN_RENDER_SIZES)
-  sbn_render_name(t sbn ${n})
+  sbn_table_name(t sbn ${n})
   if(EXISTS ${PROJECT_SOURCE_DIR}/tables/${t}.h)
     list(APPEND _variants "${t}|sbn|${n}|${PROJECT_SOURCE_DIR}/tables|${t}|0")
   else()
@@ -123,20 +124,16 @@ foreach(v IN LISTS _variants)
          "#define RT_IN_BUFFER ${M}_IN_BUFFER\n#if RT_IN_BUFFER\n#define RT_BUFFER_DECL ${M}_BUFFER\n#endif\n")
   file(CONFIGURE OUTPUT ${vdir}/render_table.h CONTENT "${wrapper}" @ONLY)
   set(out ${SBN_RENDER_GEN}/spv/render_${name}.spv.h)
-  add_custom_command(
-    OUTPUT ${out}
-    COMMAND Vulkan::glslangValidator -V --target-env vulkan1.2 --quiet -I${SBN_RENDER_SHADER_DIR} -I${vdir}
-            -I${dir} --vn sbn_render_spv_${name} --depfile ${out}.d -o ${out} ${SBN_RENDER_SHADER_DIR}/render.comp
-    DEPENDS ${SBN_RENDER_SHADER_DIR}/render.comp ${SBN_RENDER_SHADER_DIR}/render_common.glsl
-            ${vdir}/render_table.h ${dir}/${table}.h
-    DEPFILE ${out}.d
-    COMMENT "glslang render.comp (${name})"
-    VERBATIM)
+  sbn_add_shader(SOURCE ${SBN_RENDER_SHADER_DIR}/render.comp OUTPUT ${out} VAR sbn_render_spv_${name}
+                 INCLUDES ${SBN_RENDER_SHADER_DIR} ${vdir} ${dir}
+                 DEPENDS ${SBN_RENDER_SHADER_DIR}/render_common.glsl ${vdir}/render_table.h ${dir}/${table}.h
+                 COMMENT "glslang render.comp (${name})")
   list(APPEND _spv_headers ${out})
-  if(force_buffer OR n GREATER 1024)
+  # The const-array cut-off is the header writer's (sbn::kConstArrayMaxN), not repeated here.
+  if(force_buffer)
     set(in_buffer true)
   else()
-    set(in_buffer false)
+    set(in_buffer "${M}_N > sbn::kConstArrayMaxN")
   endif()
   string(APPEND _registry_includes "#include \"${out}\"\n#include \"${dir}/${table}.h\"\n")
   string(APPEND _registry_entries
@@ -146,6 +143,7 @@ file(CONFIGURE OUTPUT ${SBN_RENDER_GEN}/variants.cpp CONTENT
 "// Generated by src/render/render.cmake: every table variant sbn-render is built with.
 #include <cstdint>
 #include \"render/variants.h\"
+#include \"tables/table_header.h\"
 @_registry_includes@
 namespace sbn::render {
 const std::vector<TableVariant>& table_variants() {
@@ -168,7 +166,7 @@ add_executable(sbn-compare cli/sbn_compare.cpp)
 target_link_libraries(sbn-compare PRIVATE sbn_render_core sbn_args)
 add_executable(sbn-sky cli/sbn_sky.cpp)
 target_link_libraries(sbn-sky PRIVATE sbn_render_core sbn_args)
-add_executable(sbn-make-scene render/make_scene.cpp)
+add_executable(sbn-make-scene cli/sbn_make_scene.cpp)
 target_link_libraries(sbn-make-scene PRIVATE sbn_render_core sbn_args)
 
 # The shipped environment map, made by the project at build time (nothing downloaded).

@@ -8,13 +8,13 @@
 
 namespace sbn {
 
-std::string default_table_name(uint32_t n) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "sbn_%04u", n);
-  return buf;
+std::string table_name(const std::string& set, uint32_t n) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "_%04u", n);
+  return set + buf;
 }
 
-std::string table_name(const Table& table) { return table.name.empty() ? default_table_name(table.n) : table.name; }
+std::string table_name(const Table& table) { return table.name.empty() ? table_name("sbn", table.n) : table.name; }
 
 const char* encoding_name(Encoding encoding) { return encoding == Encoding::Oct32 ? "oct32" : "float32"; }
 

@@ -15,11 +15,13 @@ struct Table {
   std::string law;      // force law name, e.g. "inverse-square"
   Encoding encoding = Encoding::Float32;
   std::vector<float> xyz;  // 3n floats, unit vectors
-  std::string name;        // file stem and symbol prefix; empty = default_table_name(n)
+  std::string name;        // file stem and symbol prefix; empty = table_name("sbn", n)
 };
 
-// "sbn_0256": zero-padded to 4 digits so file listings sort by N up to 9999.
-std::string default_table_name(uint32_t n);
+// The naming rule of every table file: "<set>_<N>", N zero-padded to 4 digits so file
+// listings sort by N up to 9999 ("sbn_0256", "fibonacci_0032"). src/render/render.cmake
+// (sbn_table_name) must name the files the same way; tests/render checks that it does.
+std::string table_name(const std::string& set, uint32_t n);
 std::string table_name(const Table& table);
 const char* encoding_name(Encoding encoding);
 // Parses "float32" or "oct32"; throws std::invalid_argument.

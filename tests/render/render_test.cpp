@@ -16,6 +16,7 @@
 #include "render/variants.h"
 #include "render/render_fixtures.h"
 #include "support/vulkan_test.h"
+#include "tables/table_header.h"
 #include "tables/table_loader.h"
 
 namespace sbn::render::test {
@@ -255,6 +256,19 @@ TEST_F(Render, DemoSceneUsesOcclusionAndTextures) {
   EXPECT_GT(res.visibility_rays, 0u);
   EXPECT_GT(res.texture_fetches, 0u);
   EXPECT_EQ(res.features.stack_size, r.bvh().depth + 1);
+}
+
+// render.cmake names the table files itself (sbn_table_name) and leaves the const-array
+// cut-off to the headers: both must follow the table writer's rules.
+TEST(Variants, FollowTheTableWritersNameRuleAndCutOff) {
+  for (const TableVariant& v : table_variants()) {
+    const std::string table = sbn::table_name(v.set, v.n), name = v.name, header = v.header, file = "/" + table + ".h";
+    const bool forced = name == table + "_buffer";
+    EXPECT_TRUE(name == table || forced) << name;
+    EXPECT_TRUE(header.size() > file.size() && header.compare(header.size() - file.size(), file.size(), file) == 0)
+        << header;
+    EXPECT_EQ(v.in_buffer, forced || v.n > sbn::kConstArrayMaxN) << name;
+  }
 }
 
 // The same table through the const array and through the storage buffer.

@@ -72,9 +72,7 @@ int run(int argc, char** argv) {
     t.qs = 0.0;
     t.energy = sbn::energy(pts);
     t.law = "peer-set:" + set;
-    char name[64];
-    std::snprintf(name, sizeof name, "%s_%04u", set.c_str(), t.n);
-    t.name = name;
+    t.name = sbn::table_name(set, t.n);
     for (const auto& p : pts) {
       glm::dvec3 u = glm::normalize(p);
       t.xyz.insert(t.xyz.end(), {float(u.x), float(u.y), float(u.z)});
