@@ -15,6 +15,7 @@
 #include "tables/manifest.h"
 #include "tables/sha256.h"
 #include "tuner.h"
+#include "util/conjectured_optimum.h"
 #include "util/directory_lock.h"
 #include "util/directory_swap.h"
 
@@ -205,7 +206,7 @@ int bake(int argc, char** argv) {
     double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     double left = work_done > 0 ? elapsed * (work_total - work_done) / work_done : 0;
     std::fprintf(stderr, "[%zu/%zu] N=%u best qs=%.4g E=%.6e (Fibonacci %.6e, optimum ratio %.5f) %.1fs, ~%.0fs left\n",
-                 idx + 1, sizes.size(), n, r.best.qs, r.best.energy, fib, r.best.energy / conjectured_optimal_energy(n),
+                 idx + 1, sizes.size(), n, r.best.qs, r.best.energy, fib, r.best.energy / conjectured_optimum(n),
                  r.seconds, left);
     if (!(r.best.energy < fib)) {
       std::fprintf(stderr, "sbn-bake: N=%u: best energy %.6e is not below spherical Fibonacci's %.6e; not written\n",

@@ -15,6 +15,7 @@
 #include "simulation/cpu_twin.h"
 #include "simulation/gpu_simulation.h"
 #include "util/atomic_file.h"
+#include "util/conjectured_optimum.h"
 
 namespace {
 
@@ -27,15 +28,6 @@ struct Sample {
   uint32_t iterations;
   double seconds, energy;
 };
-
-std::vector<uint32_t> parse_list(const std::string& s) {
-  std::vector<uint32_t> out;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ','))
-    out.push_back(uint32_t(std::stoul(item)));
-  return out;
-}
 
 // Runs one engine through the checkpoints; `step(k)` advances k iterations.
 template <class Sim>
@@ -73,7 +65,7 @@ int bench(int argc, char** argv) {
         kDeviceHelp);
     return 0;
   }
-  auto sizes = parse_list(args.get("sizes", "256,1024,4096"));
+  auto sizes = args.integer_list("sizes", "256,1024,4096", 2, 1u << 20);
   uint32_t max_it = uint32_t(args.integer("max-iterations", 1600, 1, 1000000));
   double twin_pairs = args.number("twin-pairs", 2e9, 0, 1e15);  // pair evaluations the twin may spend per run
   std::vector<uint32_t> checkpoints = {25, 50, 100, 200, 400, 800, 1600, 3200, 6400};
@@ -107,7 +99,7 @@ int bench(int argc, char** argv) {
   char line[256];
   for (const auto& x : samples) {
     std::snprintf(line, sizeof line, "%u,%s,%s,%s,%u,%.4f,%.8e,%.6f\n", x.n, x.law.c_str(), x.start.c_str(),
-                  x.engine.c_str(), x.iterations, x.seconds, x.energy, x.energy / conjectured_optimal_energy(x.n));
+                  x.engine.c_str(), x.iterations, x.seconds, x.energy, x.energy / conjectured_optimum(x.n));
     csv += line;
   }
   if (args.has("csv")) write_file_atomically(args.get("csv", ""), csv);
@@ -139,7 +131,7 @@ int bench(int argc, char** argv) {
     }
     std::snprintf(line, sizeof line, "| %u | %s | %s | %s | %.6e | %.5f |", samples[i].n, samples[i].law.c_str(),
                   samples[i].start.c_str(), samples[i].engine.c_str(), run_best,
-                  run_best / conjectured_optimal_energy(samples[i].n));
+                  run_best / conjectured_optimum(samples[i].n));
     md += line + cells + "\n";
     i = j;
   }

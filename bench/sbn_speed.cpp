@@ -69,20 +69,9 @@ struct Row {
   std::vector<Side> variants;  // kNativeWidth512, kNativeAvx2 when asked
 };
 
-std::vector<uint32_t> parse_sizes(const std::string& text, const char* option) {
-  std::vector<uint32_t> out;
-  if (text == "none") return out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    char* end = nullptr;
-    unsigned long v = std::strtoul(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0' || v < 2 || v > (1u << 20))
-      throw UsageError(std::string("--") + option + ": '" + item + "' is not a size in 2..1048576");
-    out.push_back(uint32_t(v));
-  }
-  if (out.empty()) throw UsageError(std::string("--") + option + " is empty");
-  return out;
+std::vector<uint32_t> parse_sizes(const Args& args, const char* option, const char* fallback) {
+  if (args.get(option, fallback) == "none") return {};
+  return args.integer_list(option, fallback, 2, 1u << 20);
 }
 
 std::vector<float> to_float_xyz(const Points& p) {
@@ -265,8 +254,8 @@ int speed(int argc, char** argv) {
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
   if (answered_help_or_devices(args, kHelp)) return 0;
-  std::vector<uint32_t> sizes = parse_sizes(args.get("sizes", "1024,4096,16384"), "sizes");
-  std::vector<uint32_t> curve = parse_sizes(args.get("curve", "256,512,1024,2048,4096,8192,16384"), "curve");
+  std::vector<uint32_t> sizes = parse_sizes(args, "sizes", "1024,4096,16384");
+  std::vector<uint32_t> curve = parse_sizes(args, "curve", "256,512,1024,2048,4096,8192,16384");
   int reps = int(args.integer("reps", 5, 1, 1000));
   double target_s = args.number("target-ms", 200, 1, 1e6) * 1e-3;
   bool variants = args.has("native-variants");

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -93,11 +94,7 @@ uint32_t local_size_for(uint32_t items) {  // as GpuSimulation
   return local;
 }
 
-uint32_t bits_of(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, 4);
-  return u;
-}
+uint32_t bits_of(float f) { return std::bit_cast<uint32_t>(f); }
 
 // GpuSimulation's iteration with another accel shader.
 class ProtoSim {
@@ -197,15 +194,6 @@ double rel_diff(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>&
   return worst / scale;
 }
 
-std::vector<std::string> split(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 int proto(int argc, char** argv) {
   std::set<std::string> options = {"sizes", "laws", "variants", "reps", "target-ms", "retries"};
   std::set<std::string> flags = {"help"};
@@ -217,19 +205,13 @@ int proto(int argc, char** argv) {
     return 0;
   }
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  std::vector<uint32_t> sizes;
-  for (const std::string& s : split(args.get("sizes", "4096"))) {
-    char* end = nullptr;
-    unsigned long v = std::strtoul(s.c_str(), &end, 10);
-    if (*end != '\0' || v < 2 || v > (1u << 20)) throw UsageError("--sizes: bad size '" + s + "'");
-    sizes.push_back(uint32_t(v));
-  }
+  std::vector<uint32_t> sizes = args.integer_list("sizes", "4096", 2, 1u << 20);
   std::vector<Law> laws;
-  for (const std::string& s : split(args.get("laws", "inverse-square,cosine"))) laws.push_back(parse_law(s));
+  for (const std::string& s : split_list(args.get("laws", "inverse-square,cosine"))) laws.push_back(parse_law(s));
   std::vector<Variant> variants;
   std::string wanted = args.get("variants", "");
   for (const Variant& v : all_variants()) {
-    auto names = split(wanted);
+    auto names = split_list(wanted);
     if (wanted.empty() || std::find(names.begin(), names.end(), v.name) != names.end()) variants.push_back(v);
   }
   if (variants.empty()) throw UsageError("--variants: no known variant named");

@@ -1,9 +1,9 @@
 include(GoogleTest)
 # SBN_TEST_ENV (top-level CMakeLists.txt): lavapipe, validation on.
 
-add_subdirectory(simulation)
-foreach(part tables metrics baker hard_cases render fuzz consumer)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+foreach(part cli simulation tables metrics baker hard_cases fuzz consumer)
+  add_subdirectory(${part})
 endforeach()
+if(SBN_BUILD_RENDER)
+  add_subdirectory(render)
+endif()

@@ -76,10 +76,7 @@ double Args::number(const std::string& name, double fallback, double min, double
   return v;
 }
 
-uint64_t Args::integer(const std::string& name, uint64_t fallback, uint64_t min, uint64_t max) const {
-  auto it = values_.find(name);
-  if (it == values_.end()) return fallback;
-  const std::string& s = it->second;
+uint64_t parse_integer(const std::string& name, const std::string& s, uint64_t min, uint64_t max) {
   if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
     throw UsageError("--" + name + ": '" + s + "' is not a non-negative integer");
   errno = 0;
@@ -88,6 +85,19 @@ uint64_t Args::integer(const std::string& name, uint64_t fallback, uint64_t min,
     throw UsageError("--" + name + ": " + s + " is out of range [" + std::to_string(min) + ", " +
                      std::to_string(max) + "]");
   return v;
+}
+
+uint64_t Args::integer(const std::string& name, uint64_t fallback, uint64_t min, uint64_t max) const {
+  auto it = values_.find(name);
+  return it == values_.end() ? fallback : parse_integer(name, it->second, min, max);
+}
+
+std::vector<uint32_t> Args::integer_list(const std::string& name, const std::string& fallback, uint32_t min,
+                                         uint32_t max) const {
+  std::vector<uint32_t> out;
+  for (const std::string& item : split_list(get(name, fallback))) out.push_back(uint32_t(parse_integer(name, item, min, max)));
+  if (out.empty()) throw UsageError("--" + name + " is empty");
+  return out;
 }
 
 std::vector<std::string> split_list(const std::string& text) {

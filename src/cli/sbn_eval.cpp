@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,6 @@
 #include "sets/point_file.h"
 
 namespace {
-
-constexpr double kPi = 3.141592653589793238;
 
 const char* kUsage = R"(usage: sbn-eval [options] FILE...
 Quality metrics of point sets on the unit sphere (files of "x y z" lines).
@@ -51,7 +50,7 @@ struct Extras {
 };
 
 double pcf_range(const Extras& x, size_t n) {
-  return x.pcf_max > 0 ? x.pcf_max : std::min(kPi, 8.0 * std::sqrt(4.0 * kPi / double(n)));
+  return x.pcf_max > 0 ? x.pcf_max : std::min(std::numbers::pi, 8.0 * std::sqrt(4.0 * std::numbers::pi / double(n)));
 }
 
 nlohmann::json to_json(const std::string& path, const sbn::Points& pts, const sbn::QualityReport& r,
@@ -133,7 +132,7 @@ int run(int argc, char** argv) {
   x.spectrum_l = uint32_t(args.integer("spectrum", 0, 0, 100000));
   x.pcf = args.has("pcf");
   x.pcf_bins = uint32_t(args.integer("pcf", 1, 1, 1000000));
-  x.pcf_max = args.number("pcf-max", -1, 1e-9, kPi + 1e-9);
+  x.pcf_max = args.number("pcf-max", -1, 1e-9, std::numbers::pi + 1e-9);
   // Read everything first: a bad file stops the run before any output.
   std::vector<sbn::Points> sets;
   for (const auto& path : args.positional()) {

@@ -5,8 +5,7 @@
 // are not rewritten, so an unchanged table does not recompile its shaders.
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -15,6 +14,7 @@
 #include "sets/named_sets.h"
 #include "tables/manifest.h"
 #include "util/atomic_file.h"
+#include "util/read_file.h"
 
 namespace {
 
@@ -25,20 +25,13 @@ const char* kHelp =
     "(and each --extra pair). The random set uses --seed (default 1). Exit 0, or 2 on bad input.\n";
 
 
-uint32_t parse_n(const std::string& s) {
-  if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos || s.size() > 7)
-    throw sbn::UsageError("bad size '" + s + "'");
-  uint32_t n = uint32_t(std::stoul(s));
-  if (n == 0) throw sbn::UsageError("size must be >= 1");
-  return n;
-}
-
-std::string read_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return {};
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// A file that is missing or unreadable counts as different: it is rewritten.
+bool holds(const std::filesystem::path& p, const std::string& bytes) {
+  try {
+    return sbn::read_file_bytes(p.string()) == bytes;
+  } catch (const std::runtime_error&) {
+    return false;
+  }
 }
 
 int run(int argc, char** argv) {
@@ -50,12 +43,14 @@ int run(int argc, char** argv) {
   if (!args.has("out")) throw sbn::UsageError("--out DIR is required");
   const uint64_t seed = args.integer("seed", 1, 0, UINT64_MAX);
   std::vector<std::pair<std::string, uint32_t>> wanted;
-  for (const std::string& set : sbn::split_list(args.get("sets", "")))
-    for (const std::string& n : sbn::split_list(args.get("sizes", ""))) wanted.emplace_back(set, parse_n(n));
+  const std::vector<std::string> sets = sbn::split_list(args.get("sets", ""));
+  if (!sets.empty())
+    for (uint32_t n : args.integer_list("sizes", "", 1, sbn::kTableMaxN))
+      for (const std::string& set : sets) wanted.emplace_back(set, n);
   for (const std::string& e : sbn::split_list(args.get("extra", ""))) {
     auto colon = e.find(':');
     if (colon == std::string::npos) throw sbn::UsageError("--extra wants SET:N, got '" + e + "'");
-    wanted.emplace_back(e.substr(0, colon), parse_n(e.substr(colon + 1)));
+    wanted.emplace_back(e.substr(0, colon), uint32_t(sbn::parse_integer("extra", e.substr(colon + 1), 1, sbn::kTableMaxN)));
   }
   if (wanted.empty()) throw sbn::UsageError("nothing to write (give --sets and --sizes)");
   std::string command = "sbn-render-tables";
@@ -88,11 +83,11 @@ int run(int argc, char** argv) {
   std::filesystem::create_directories(dir);
   int written = 0;
   for (const auto& [name, bytes] : files)
-    if (name != sbn::kManifestName && read_file(dir / name) != bytes) {
+    if (name != sbn::kManifestName && !holds(dir / name, bytes)) {
       sbn::write_file_atomically((dir / name).string(), bytes);
       ++written;
     }
-  if (read_file(dir / sbn::kManifestName) != files.at(sbn::kManifestName)) {
+  if (!holds(dir / sbn::kManifestName, files.at(sbn::kManifestName))) {
     sbn::write_file_atomically((dir / sbn::kManifestName).string(), files.at(sbn::kManifestName));
     ++written;
   }

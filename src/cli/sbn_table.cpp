@@ -7,6 +7,7 @@
 #include "tables/table_export.h"
 #include "tables/table_loader.h"
 #include "util/atomic_file.h"
+#include "util/hex.h"
 
 namespace {
 
@@ -49,8 +50,8 @@ bool verify(const std::string& path) {
     return false;
   }
   const sbn::LoadedTable& t = load.table;
-  std::printf("%s: ok (N=%u, %s, checksum 0x%016llx)\n", path.c_str(), t.n,
-              t.encoding == sbn::Encoding::Oct32 ? "oct32" : "float32", static_cast<unsigned long long>(t.checksum));
+  std::printf("%s: ok (N=%u, %s, checksum %s)\n", path.c_str(), t.n,
+              t.encoding == sbn::Encoding::Oct32 ? "oct32" : "float32", sbn::hex(t.checksum, 16).c_str());
   return true;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -13,7 +14,6 @@
 namespace sbn {
 namespace {
 
-constexpr double kPi = 3.141592653589793238;
 constexpr double kBound = 1e4;  // half-width of the starting square in the gnomonic plane
 
 struct Line {  // a.y <= b
@@ -98,8 +98,8 @@ Cell voronoi_cell(const Points& pts, const PointGrid& grid, uint32_t i, double r
 
 Covering covering_radius(const Points& points) {
   const long n = long(points.size());
-  if (n == 0) return {kPi, {0, 0, 1}, true};
-  const double spacing = std::sqrt(4 * kPi / n);
+  if (n == 0) return {std::numbers::pi, {0, 0, 1}, true};
+  const double spacing = std::sqrt(4 * std::numbers::pi / n);
   PointGrid grid(points, 2 * spacing);
   std::vector<Cell> cells(n);
 #pragma omp parallel
@@ -119,7 +119,7 @@ Covering covering_radius(const Points& points) {
 Covering covering_radius_probe(const Points& points, uint32_t probes) {
   const long n = long(points.size());
   const Points q = fibonacci_points(probes);
-  const double spacing = std::sqrt(4 * kPi / std::max<long>(n, 1));
+  const double spacing = std::sqrt(4 * std::numbers::pi / std::max<long>(n, 1));
   PointGrid grid(points, 2 * spacing);
   std::vector<double> nearest(q.size());
 #pragma omp parallel for schedule(dynamic, 256)

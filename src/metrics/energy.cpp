@@ -38,6 +38,4 @@ double energy(const Points& points) {
   return std::sqrt(std::max(e2, 0.0));
 }
 
-double conjectured_optimal_energy(size_t n) { return 0.8936 * std::pow(double(n), -0.75); }
-
 }  // namespace sbn

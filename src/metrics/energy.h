@@ -10,7 +10,4 @@ namespace sbn {
 // depend on the thread count and stays accurate at N = 16384.
 double energy(const Points& points);
 
-// Conjectured optimum of eq. 4 for large N: 0.8936 * N^(-3/4).
-double conjectured_optimal_energy(size_t n);
-
 }  // namespace sbn

@@ -1,6 +1,7 @@
 #include "metrics/integration.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "metrics/rotation.h"
 #include "metrics/legendre.h"
@@ -8,13 +9,11 @@
 namespace sbn {
 namespace {
 
-constexpr double kPi = 3.141592653589793238;
-
 // ln cosh x without overflow: |x| + log1p(exp(-2|x|)) - ln 2.
 double log_cosh(double x) { return std::fabs(x) + std::log1p(std::exp(-2 * std::fabs(x))) - std::log(2.0); }
 
 Integrand zonal(uint32_t l) {
-  const double norm = std::sqrt((2.0 * l + 1.0) / (4.0 * kPi));
+  const double norm = std::sqrt((2.0 * l + 1.0) / (4.0 * std::numbers::pi));
   return {"ylm_" + std::to_string(l), 0.0, [l, norm](const glm::dvec3& p) { return norm * legendre(l, p.z); }};
 }
 
@@ -22,17 +21,17 @@ Integrand zonal(uint32_t l) {
 
 const std::vector<Integrand>& test_integrands() {
   static const std::vector<Integrand> list = {
-      {"polynomial", 216.0 * kPi / 35.0,
+      {"polynomial", 216.0 * std::numbers::pi / 35.0,
        [](const glm::dvec3& p) {
          double x = p.x, y = p.y, z = p.z;
          return 1 + x + y * y + x * x * y + x * x * x * x + y * y * y * y * y + x * x * y * y * z * z;
        }},
-      {"tanh_step", 4.0 * kPi, [](const glm::dvec3& p) { return 1.0 + std::tanh(-9.0 * (p.x + p.y - p.z)); }},
-      {"cap_step", 2.0 * kPi, [](const glm::dvec3& p) { return p.z > 0.0 ? 1.0 : 0.0; }},
+      {"tanh_step", 4.0 * std::numbers::pi, [](const glm::dvec3& p) { return 1.0 + std::tanh(-9.0 * (p.x + p.y - p.z)); }},
+      {"cap_step", 2.0 * std::numbers::pi, [](const glm::dvec3& p) { return p.z > 0.0 ? 1.0 : 0.0; }},
       // Off-centre versions: an antipodally symmetric set integrates the two above exactly.
-      {"tanh_cap", 2.0 * kPi * (2.0 + (log_cosh(4.5) - log_cosh(13.5)) / 9.0),
+      {"tanh_cap", 2.0 * std::numbers::pi * (2.0 + (log_cosh(4.5) - log_cosh(13.5)) / 9.0),
        [](const glm::dvec3& p) { return 1.0 + std::tanh(9.0 * (p.z - 0.5)); }},
-      {"cap_60", kPi, [](const glm::dvec3& p) { return p.z > 0.5 ? 1.0 : 0.0; }},
+      {"cap_60", std::numbers::pi, [](const glm::dvec3& p) { return p.z > 0.5 ? 1.0 : 0.0; }},
       zonal(1),
       zonal(2),
       zonal(4),
@@ -49,7 +48,7 @@ double integrate(const Points& points, const Integrand& integrand, const glm::dm
     comp = (t - sum) - y;
     sum = t;
   }
-  return 4.0 * kPi * sum / double(points.size());
+  return 4.0 * std::numbers::pi * sum / double(points.size());
 }
 
 std::vector<IntegrationError> integration_errors(const Points& points, uint32_t rotations, uint64_t seed) {

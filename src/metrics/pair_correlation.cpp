@@ -2,21 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace sbn {
 namespace {
-constexpr double kPi = 3.141592653589793238;
 }
 
 PairCorrelation pair_correlation(const Points& points, uint32_t bins, double max_angle) {
-  if (max_angle > kPi && max_angle < kPi + 1e-9) max_angle = kPi;  // pi typed with a few digits
+  if (max_angle > std::numbers::pi && max_angle < std::numbers::pi + 1e-9) max_angle = std::numbers::pi;  // pi typed with a few digits
   if (bins == 0) throw std::invalid_argument("pair correlation needs at least 1 bin");
-  if (!(max_angle > 0.0 && max_angle <= kPi)) throw std::invalid_argument("pair correlation range must be in (0, pi]");
+  if (!(max_angle > 0.0 && max_angle <= std::numbers::pi)) throw std::invalid_argument("pair correlation range must be in (0, pi]");
   const long n = long(points.size());
   const double width = max_angle / bins;
   // Pairs farther than max_angle are skipped by their squared chord, before any asin.
-  const double c2max = max_angle >= kPi ? 4.0 : std::pow(2.0 * std::sin(max_angle / 2.0), 2);
+  const double c2max = max_angle >= std::numbers::pi ? 4.0 : std::pow(2.0 * std::sin(max_angle / 2.0), 2);
   std::vector<uint64_t> total(bins, 0);
 #pragma omp parallel
   {

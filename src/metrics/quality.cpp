@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "metrics/energy.h"
+#include "util/conjectured_optimum.h"
 
 namespace sbn {
 
@@ -13,7 +14,7 @@ QualityReport evaluate_quality(const Points& input, const QualityOptions& option
   r.n = points.size();
   const double root_n = std::sqrt(double(r.n));
   r.energy = energy(points);
-  r.energy_ratio = r.energy / conjectured_optimal_energy(r.n);
+  r.energy_ratio = r.energy / conjectured_optimum(r.n);
   r.separation = min_separation(points);
   r.separation_scaled = r.separation.angle * root_n;
   r.covering = covering_radius(points);

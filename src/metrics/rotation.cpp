@@ -1,11 +1,12 @@
 #include "metrics/rotation.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace sbn {
 
 glm::dmat3 random_rotation(Rng& rng) {
-  const double two_pi = 6.283185307179586477;
+  const double two_pi = 2.0 * std::numbers::pi;
   double u1 = rng.uniform(), u2 = rng.uniform(), u3 = rng.uniform();
   double a = std::sqrt(1.0 - u1), b = std::sqrt(u1);
   double w = a * std::sin(two_pi * u2), x = a * std::cos(two_pi * u2);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 #include <stdexcept>
 #include <utility>
@@ -67,7 +68,7 @@ double neighbour_memory(const Points& now, const Points& start, uint32_t k) {
 double antipodal_fraction(const Points& points) {
   const long n = long(points.size());
   if (n < 2) return 0;
-  const double tol = 0.01 * std::sqrt(4.0 * M_PI / double(n));  // chord ~ angle at this scale
+  const double tol = 0.01 * std::sqrt(4.0 * std::numbers::pi / double(n));  // chord ~ angle at this scale
   long paired = 0;
 #pragma omp parallel for reduction(+ : paired)
   for (long i = 0; i < n; ++i) {

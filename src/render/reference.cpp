@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <numbers>
 #include <queue>
 #include <stdexcept>
 
@@ -11,7 +12,6 @@ namespace sbn::render {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A rectangle of sub-texels [x0, x0 + w) x [y0, y0 + h) and what it sums to.
 struct Cell {
@@ -27,14 +27,14 @@ class Grid {
  public:
   Grid(const Image& env, uint32_t s) : env_(env), fw_(env.width * s), fh_(env.height * s) {
     for (uint32_t y = 0; y < fh_; ++y) {
-      double a = kPi * y / fh_, b = kPi * (y + 1) / fh_, c = kPi * (y + 0.5) / fh_;
-      row_omega_.push_back((2.0 * kPi / fw_) * (std::cos(a) - std::cos(b)));
+      double a = std::numbers::pi * y / fh_, b = std::numbers::pi * (y + 1) / fh_, c = std::numbers::pi * (y + 0.5) / fh_;
+      row_omega_.push_back((2.0 * std::numbers::pi / fw_) * (std::cos(a) - std::cos(b)));
       row_sin_edge_.push_back(std::max(std::sin(a), std::sin(b)));
       row_v_.push_back((y + 0.5) / fh_);
       row_sc_.push_back({std::sin(c), std::cos(c)});
     }
     for (uint32_t x = 0; x < fw_; ++x) {
-      double p = 2.0 * kPi * (x + 0.5) / fw_;
+      double p = 2.0 * std::numbers::pi * (x + 0.5) / fw_;
       col_u_.push_back((x + 0.5) / fw_);
       col_sc_.push_back({std::sin(p), std::cos(p)});
     }
@@ -59,7 +59,7 @@ class Grid {
       }
     }
     if (2 * y0 <= fh_ && fh_ <= 2 * (y0 + h)) max_sin = 1.0;  // the cell spans the equator
-    double extent = std::max(kPi * h / fh_, 2.0 * kPi * w / fw_ * max_sin);
+    double extent = std::max(std::numbers::pi * h / fh_, 2.0 * std::numbers::pi * w / fw_ * max_sin);
     c.priority = lum * extent;
     return c;
   }

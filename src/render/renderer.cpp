@@ -1,6 +1,7 @@
 #include "render/renderer.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
@@ -28,11 +29,7 @@ struct Push {
 };
 static_assert(sizeof(Push) == 96);
 
-float as_float(uint32_t u) {
-  float f;
-  std::memcpy(&f, &u, 4);
-  return f;
-}
+float as_float(uint32_t u) { return std::bit_cast<float>(u); }
 
 std::unique_ptr<Buffer> upload(const Device& device, const void* data, size_t bytes) {
   auto b = std::make_unique<Buffer>(device, std::max<size_t>(bytes, 16));

@@ -6,12 +6,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/mat3x3.hpp>
 #include <limits>
+#include <numbers>
 
 namespace sbn::render {
 
 namespace {
-
-constexpr float kPi = 3.14159265358979323846f;
 
 // An indexed mesh before it is transformed into the soup.
 struct Mesh {
@@ -90,12 +89,12 @@ Camera frame_scene(const Scene& scene, float aspect) {
 void add_uv_sphere(Scene& s, const glm::mat4& xf, uint32_t material, uint32_t segments, uint32_t rings) {
   Mesh m;
   for (uint32_t r = 0; r <= rings; ++r) {
-    float theta = kPi * float(r) / float(rings);
+    float theta = std::numbers::pi_v<float> * float(r) / float(rings);
     // Exact poles: sin(float(pi)) is not 0, and near-coincident pole vertices would make
     // sliver triangles with meaningless normals.
     float st = (r == 0 || r == rings) ? 0.0f : std::sin(theta), ct = r == 0 ? 1.0f : r == rings ? -1.0f : std::cos(theta);
     for (uint32_t k = 0; k <= segments; ++k) {
-      float phi = 2.0f * kPi * float(k) / float(segments);
+      float phi = 2.0f * std::numbers::pi_v<float> * float(k) / float(segments);
       glm::vec3 d(st * std::cos(phi), ct, -st * std::sin(phi));
       m.vertex(d, d, glm::vec2(float(k) / float(segments), float(r) / float(rings)));
     }
@@ -131,10 +130,10 @@ void add_torus(Scene& s, const glm::mat4& xf, uint32_t material, float major, fl
                uint32_t sides) {
   Mesh m;
   for (uint32_t i = 0; i <= segments; ++i) {
-    float a = 2.0f * kPi * float(i) / float(segments);
+    float a = 2.0f * std::numbers::pi_v<float> * float(i) / float(segments);
     glm::vec3 radial(std::cos(a), 0.0f, -std::sin(a));
     for (uint32_t j = 0; j <= sides; ++j) {
-      float b = 2.0f * kPi * float(j) / float(sides);
+      float b = 2.0f * std::numbers::pi_v<float> * float(j) / float(sides);
       glm::vec3 n = std::cos(b) * radial + std::sin(b) * glm::vec3(0.0f, 1.0f, 0.0f);
       m.vertex(major * radial + minor * n, n, glm::vec2(float(i) / float(segments), float(j) / float(sides)));
     }
@@ -151,7 +150,7 @@ void add_torus(Scene& s, const glm::mat4& xf, uint32_t material, float major, fl
 void add_cylinder(Scene& s, const glm::mat4& xf, uint32_t material, uint32_t segments) {
   Mesh m;
   for (uint32_t i = 0; i <= segments; ++i) {
-    float a = 2.0f * kPi * float(i) / float(segments);
+    float a = 2.0f * std::numbers::pi_v<float> * float(i) / float(segments);
     glm::vec3 radial(std::cos(a), 0.0f, -std::sin(a));
     float u = float(i) / float(segments);
     m.vertex(radial, radial, glm::vec2(u, 0.0f));
@@ -168,7 +167,7 @@ void add_cylinder(Scene& s, const glm::mat4& xf, uint32_t material, uint32_t seg
     uint32_t centre = uint32_t(m.p.size());
     m.vertex(glm::vec3(0.0f, y, 0.0f), n, glm::vec2(0.5f));
     for (uint32_t i = 0; i <= segments; ++i) {
-      float a = 2.0f * kPi * float(i) / float(segments);
+      float a = 2.0f * std::numbers::pi_v<float> * float(i) / float(segments);
       m.vertex(glm::vec3(std::cos(a), y, -std::sin(a)), n, glm::vec2(0.5f + 0.5f * std::cos(a), 0.5f + 0.5f * std::sin(a)));
     }
     for (uint32_t i = 0; i < segments; ++i) {

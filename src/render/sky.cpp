@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <numbers>
 #include <stdexcept>
 
 namespace sbn::render {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 
 double smoothstep(double e0, double e1, double x) {
   double t = std::clamp((x - e0) / (e1 - e0), 0.0, 1.0);
@@ -17,19 +17,19 @@ double smoothstep(double e0, double e1, double x) {
 }  // namespace
 
 glm::dvec3 equirect_direction(double u, double v) {
-  double theta = kPi * v, phi = 2.0 * kPi * u;
+  double theta = std::numbers::pi * v, phi = 2.0 * std::numbers::pi * u;
   return {std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi)};
 }
 
 void equirect_uv(const glm::dvec3& d, double* u, double* v) {
   double phi = std::atan2(d.x, -d.z);
-  if (phi < 0.0) phi += 2.0 * kPi;
-  *u = phi / (2.0 * kPi);
-  *v = std::acos(std::clamp(d.y, -1.0, 1.0)) / kPi;
+  if (phi < 0.0) phi += 2.0 * std::numbers::pi;
+  *u = phi / (2.0 * std::numbers::pi);
+  *v = std::acos(std::clamp(d.y, -1.0, 1.0)) / std::numbers::pi;
 }
 
 glm::dvec3 sun_direction(const SkyParams& p) {
-  double e = p.sun_elevation_deg * kPi / 180.0, a = p.sun_azimuth_deg * kPi / 180.0;
+  double e = p.sun_elevation_deg * std::numbers::pi / 180.0, a = p.sun_azimuth_deg * std::numbers::pi / 180.0;
   return {std::cos(e) * std::sin(a), std::sin(e), -std::cos(e) * std::cos(a)};
 }
 
@@ -43,7 +43,7 @@ Image procedural_sky(const SkyParams& p) {
     throw std::invalid_argument("brightness values must be >= 0");
   const glm::dvec3 sun = sun_direction(p), sun_colour(1.0, 0.93, 0.82);
   const glm::dvec3 zenith(0.20, 0.40, 0.85), horizon(0.85, 0.90, 1.0), ground(0.36, 0.32, 0.28);
-  const double radius = p.sun_radius_deg * kPi / 180.0;
+  const double radius = p.sun_radius_deg * std::numbers::pi / 180.0;
   Image sky(p.width, p.height, 3);
   Image disc(p.width, p.height, 3);
   double disc_irradiance = 0.0;
@@ -58,7 +58,7 @@ Image procedural_sky(const SkyParams& p) {
       glm::dvec3 down = p.ground_brightness * ground;
       glm::dvec3 c = glm::mix(down, up, smoothstep(-0.03, 0.0, d.y));
       double limb = 1.0 - smoothstep(0.75 * radius, radius, gamma);
-      double solid_angle = (2.0 * kPi / p.width) * (kPi / p.height) * std::sin(kPi * v);
+      double solid_angle = (2.0 * std::numbers::pi / p.width) * (std::numbers::pi / p.height) * std::sin(std::numbers::pi * v);
       disc_irradiance += limb * std::max(0.0, glm::dot(d, sun)) * solid_angle;
       for (int k = 0; k < 3; ++k) {
         sky.at(x, y, unsigned(k)) = float(c[k]);

@@ -1,6 +1,7 @@
 #include "sets/basic_sets.h"
 
 #include <cmath>
+#include <numbers>
 
 #include "sets/rng.h"
 
@@ -21,7 +22,7 @@ Points random_points(uint32_t n, uint64_t seed) {
 
 Points fibonacci_points(uint32_t n) {
   const double inv_golden = 0.6180339887498948482;  // 1/phi = phi - 1
-  const double two_pi = 6.283185307179586477;
+  const double two_pi = 2.0 * std::numbers::pi;
   Points p(n);
   for (uint32_t i = 0; i < n; ++i) {
     double z = 1.0 - (2.0 * i + 1.0) / n;

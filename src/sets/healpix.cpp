@@ -1,17 +1,16 @@
 #include "sets/healpix.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace sbn {
 namespace {
 
-constexpr double kPi = 3.141592653589793238;
-
 // omz = 1 - z is passed separately so polar rings near z = 1 keep full precision in sin(theta).
 void add_ring(Points& p, double z, double omz, uint32_t count, double phi0) {
   double r = std::sqrt(omz * (1.0 + z));
-  double dphi = 2.0 * kPi / count;
+  double dphi = 2.0 * std::numbers::pi / count;
   for (uint32_t j = 0; j < count; ++j) {
     double phi = phi0 + j * dphi;
     p.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
@@ -44,16 +43,16 @@ Points healpix_points(uint32_t n) {
   p.reserve(n);
   for (uint32_t i = 1; i < k; ++i) {  // north polar cap
     double omz = double(i) * i / (3.0 * k2);
-    add_ring(p, 1.0 - omz, omz, 4 * i, kPi / (4.0 * i));
+    add_ring(p, 1.0 - omz, omz, 4 * i, std::numbers::pi / (4.0 * i));
   }
   for (uint32_t i = k; i <= 3 * k; ++i) {  // equatorial belt; odd rings (from Nside) shifted by half a pixel
     double z = (4.0 * k - 2.0 * i) / (3.0 * k);
     double shift = ((i - k) % 2 == 0) ? 1.0 : 0.0;
-    add_ring(p, z, 1.0 - z, 4 * k, kPi / (4.0 * k) * shift);
+    add_ring(p, z, 1.0 - z, 4 * k, std::numbers::pi / (4.0 * k) * shift);
   }
   for (uint32_t i = k - 1; i >= 1; --i) {  // south polar cap mirrors the north
     double omz = double(i) * i / (3.0 * k2);
-    add_ring(p, -(1.0 - omz), 2.0 - omz, 4 * i, kPi / (4.0 * i));
+    add_ring(p, -(1.0 - omz), 2.0 - omz, 4 * i, std::numbers::pi / (4.0 * i));
   }
   return p;
 }

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 
 namespace sbn {
 namespace {
@@ -58,7 +59,7 @@ double lp_radical_inverse(uint32_t i) {
 glm::dvec3 square_to_sphere(double u, double v) {
   double z = 1.0 - 2.0 * u;
   double r = 2.0 * std::sqrt(u * (1.0 - u));  // = sqrt(1 - z^2) without cancellation at the poles
-  double phi = 6.283185307179586477 * v;
+  double phi = 2.0 * std::numbers::pi * v;
   return {r * std::cos(phi), r * std::sin(phi), z};
 }
 

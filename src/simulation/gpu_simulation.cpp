@@ -1,6 +1,7 @@
 #include "simulation/gpu_simulation.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -12,16 +13,8 @@
 namespace sbn {
 
 namespace {
-uint32_t bits_of(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, 4);
-  return u;
-}
-float float_of(uint32_t u) {
-  float f;
-  std::memcpy(&f, &u, 4);
-  return f;
-}
+uint32_t bits_of(float f) { return std::bit_cast<uint32_t>(f); }
+float float_of(uint32_t u) { return std::bit_cast<float>(u); }
 // Largest multiple of 8 (the lavapipe SIMD width) up to 64 that still gives at least
 // 4 workgroups, so both CPU threads get work even at small N.
 uint32_t local_size_for(uint32_t items) {

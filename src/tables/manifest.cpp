@@ -17,20 +17,16 @@
 #include "tables/sha256.h"
 #include "tables/table_bin.h"
 #include "tables/table_header.h"
+#include "util/conjectured_optimum.h"
 #include "util/directory_lock.h"
 #include "util/directory_swap.h"
+#include "util/hex.h"
 
 namespace sbn {
 
 using nlohmann::json;
 
 namespace {
-
-std::string hex64(uint64_t v) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "0x%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 json file_ref(const std::string& file, const std::string& bytes) { return {{"file", file}, {"sha256", sha256_hex(bytes)}}; }
 
@@ -65,7 +61,7 @@ std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> t
                        {"qs", t.qs},
                        {"energy", t.energy},
                        {"energy_ratio_to_optimum", t.energy / conjectured_optimum(t.n)},
-                       {"checksum", hex64(table_checksum(t))},
+                       {"checksum", hex(table_checksum(t), 16)},
                        {"bin", file_ref(name + ".bin", bin)},
                        {"header", file_ref(name + ".h", header)},
                        {"command", command},
@@ -318,7 +314,7 @@ void verify_header_macros(const std::string& header, const ManifestEntry& e, con
     halves = halves << 32 | h;
   }
   if (halves != t.checksum)
-    bad(M + "_CHECKSUM_HI/_LO give " + hex64(halves) + ", .bin has " + hex64(t.checksum));
+    bad(M + "_CHECKSUM_HI/_LO give " + hex(halves, 16) + ", .bin has " + hex(t.checksum, 16));
   // GLSL: both paths, the const array (IN_BUFFER 0) and the storage buffer (IN_BUFFER 1),
   // each with its POINT(i); the buffer path also declares BUFFER.
   for (const char* path : {"0", "1"})
@@ -353,7 +349,7 @@ void verify_entry(int dirfd, const ManifestEntry& e, std::vector<std::string>& o
   if (t.qs != e.qs) out.push_back(e.bin + ": qs is " + double_literal(t.qs) + ", manifest says " + double_literal(e.qs));
   if (encoding_name(t.encoding) != e.encoding) out.push_back(e.bin + ": encoding differs from the manifest's");
   if (t.checksum != e.checksum)
-    out.push_back(e.bin + ": checksum " + hex64(t.checksum) + ", manifest says " + hex64(e.checksum));
+    out.push_back(e.bin + ": checksum " + hex(t.checksum, 16) + ", manifest says " + hex(e.checksum, 16));
   try {
     header = read_listed_file(dirfd, e.header, kMaxTextBytes);
   } catch (const std::exception& ex) {
@@ -366,7 +362,7 @@ void verify_entry(int dirfd, const ManifestEntry& e, std::vector<std::string>& o
     HeaderFacts h = parse_table_header(header, e.name);
     if (h.n != t.n) out.push_back(e.header + ": N define is " + std::to_string(h.n) + ", .bin has " + std::to_string(t.n));
     if (h.checksum != t.checksum)
-      out.push_back(e.header + ": CHECKSUM define is " + hex64(h.checksum) + ", .bin has " + hex64(t.checksum));
+      out.push_back(e.header + ": CHECKSUM define is " + hex(h.checksum, 16) + ", .bin has " + hex(t.checksum, 16));
     if (h.xyz.size() != t.xyz.size() || std::memcmp(h.xyz.data(), t.xyz.data(), t.xyz.size() * sizeof(float)) != 0)
       out.push_back(e.header + ": points differ from " + e.bin);
   } catch (const std::exception& ex) {

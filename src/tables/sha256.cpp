@@ -2,7 +2,6 @@
 
 #include <openssl/evp.h>
 
-#include <fstream>
 #include <stdexcept>
 
 namespace sbn {
@@ -19,17 +18,6 @@ std::string sha256_hex(std::string_view bytes) {
     out.push_back(kHex[digest[i] & 15]);
   }
   return out;
-}
-
-std::string read_file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot open file");
-  std::string bytes;
-  char buf[1 << 16];
-  // read() reports a directory as badbit; istreambuf_iterator would throw from inside.
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) bytes.append(buf, size_t(in.gcount()));
-  if (in.bad()) throw std::runtime_error("cannot read file (a directory?)");
-  return bytes;
 }
 
 }  // namespace sbn

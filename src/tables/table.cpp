@@ -61,9 +61,4 @@ std::vector<float> stored_points(const Table& t) {
   return out;
 }
 
-double conjectured_optimum(uint32_t n) {
-  double r = std::sqrt(double(n));
-  return 0.8936 / (r * std::sqrt(r));  // N^(3/4) = sqrt(N) * N^(1/4)
-}
-
 }  // namespace sbn

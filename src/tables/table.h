@@ -37,8 +37,4 @@ void validate_table(const Table& table);
 // for oct32. Headers print these, so header and .bin always agree.
 std::vector<float> stored_points(const Table& table);
 
-// Conjectured optimum of eq. 4, 0.8936 * N^(-3/4), computed with sqrt only (correctly
-// rounded everywhere, unlike pow) so manifests are identical across platforms.
-double conjectured_optimum(uint32_t n);
-
 }  // namespace sbn

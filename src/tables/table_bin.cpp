@@ -1,6 +1,6 @@
 #include "tables/table_bin.h"
 
-#include <cstring>
+#include <bit>
 
 #include "tables/oct32.h"
 #include "util/atomic_file.h"
@@ -16,16 +16,8 @@ void put_u64(std::string& out, uint64_t v) {
   put_u32(out, uint32_t(v));
   put_u32(out, uint32_t(v >> 32));
 }
-void put_f32(std::string& out, float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, 4);
-  put_u32(out, u);
-}
-void put_f64(std::string& out, double d) {
-  uint64_t u;
-  std::memcpy(&u, &d, 8);
-  put_u64(out, u);
-}
+void put_f32(std::string& out, float f) { put_u32(out, std::bit_cast<uint32_t>(f)); }
+void put_f64(std::string& out, double d) { put_u64(out, std::bit_cast<uint64_t>(d)); }
 
 std::string encode_payload(const Table& t) {
   std::string out;

@@ -1,8 +1,10 @@
 #include "tables/table_export.h"
 
+#include <bit>
 #include <cstdio>
-#include <cstring>
 #include <stdexcept>
+
+#include "util/hex.h"
 
 namespace sbn {
 
@@ -21,11 +23,10 @@ std::string csv(const LoadedTable& t) {
 }
 
 std::string json(const LoadedTable& t) {
-  char sum[24], qs[40];
-  std::snprintf(sum, sizeof sum, "0x%016llx", static_cast<unsigned long long>(t.checksum));
+  char qs[40];
   std::snprintf(qs, sizeof qs, "%.17g", t.qs);  // round-trips the stored double
   std::string s = "{\n  \"n\": " + std::to_string(t.n) + ",\n  \"qs\": " + qs + ",\n  \"encoding\": \"" +
-                  (t.encoding == Encoding::Oct32 ? "oct32" : "float32") + "\",\n  \"checksum\": \"" + sum +
+                  (t.encoding == Encoding::Oct32 ? "oct32" : "float32") + "\",\n  \"checksum\": \"" + hex(t.checksum, 16) +
                   "\",\n  \"points\": [\n";
   for (size_t i = 0; i + 2 < t.xyz.size(); i += 3)
     s += "    [" + g9(t.xyz[i]) + ", " + g9(t.xyz[i + 1]) + ", " + g9(t.xyz[i + 2]) + "]" +
@@ -49,8 +50,7 @@ std::string npy(const LoadedTable& t) {
   s += dict;
   // Little-endian float32 whatever the host: the bytes of each float, low byte first.
   for (float f : t.xyz) {
-    uint32_t u;
-    std::memcpy(&u, &f, 4);
+    const uint32_t u = std::bit_cast<uint32_t>(f);
     for (int k = 0; k < 4; ++k) s += char((u >> (8 * k)) & 0xff);
   }
   return s;

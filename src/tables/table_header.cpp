@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "tables/table_bin.h"
+#include "util/hex.h"
 
 namespace sbn {
 
@@ -32,12 +33,6 @@ void check_origin(const HeaderOrigin& o) {
   check_comment_text("tool name", o.tool);
   check_comment_text("table kind", o.kind);
   check_comment_text("regenerating command", o.command);
-}
-
-std::string hex(uint64_t v, int digits) {
-  char buf[24];
-  std::snprintf(buf, sizeof buf, "0x%0*llx", digits, static_cast<unsigned long long>(v));
-  return buf;
 }
 
 // The C/C++ vs GLSL switch. glslang predefines none of these; gcc, clang and MSVC define

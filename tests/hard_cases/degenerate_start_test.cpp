@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <numbers>
 #include <stdexcept>
 
 #include "hard_cases.h"
@@ -31,7 +32,7 @@ bool same_bits(const Points& a, const Points& b) {
 Points circle(uint32_t n, const glm::dvec3& u, const glm::dvec3& v) {
   Points x(n);
   for (uint32_t i = 0; i < n; ++i) {
-    double phi = 2.0 * M_PI * (i + 0.25) / n;
+    double phi = 2.0 * std::numbers::pi * (i + 0.25) / n;
     x[i] = glm::normalize(std::cos(phi) * u + std::sin(phi) * v);
   }
   return x;

@@ -3,6 +3,7 @@
 // comparison, force error, and float32 models of the shader's angle arithmetic.
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -88,7 +89,7 @@ inline float shader_atan2(float s, float c) {
   float p = t * (1.0f + t2 * (-0.3333314528f + t2 * (0.1999355085f + t2 * (-0.1420889944f + t2 * (0.1065626393f +
             t2 * (-0.0752896400f + t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
   float r = s > ac ? 1.5707963268f - p : p;
-  return c < 0.0f ? 3.1415926536f - r : r;
+  return c < 0.0f ? std::numbers::pi_v<float> - r : r;
 }
 
 struct AngleErrors {

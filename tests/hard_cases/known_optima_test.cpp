@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "hard_cases.h"
 #include "sets/basic_sets.h"
@@ -83,7 +84,7 @@ class TinyN : public test::VulkanTest {};
 TEST_F(TinyN, FivePointsEndAsTheBipyramidNotTheSquarePyramid) {
   for (uint64_t seed : {4u, 5u, 6u, 7u}) {
     Points x = run_cpu(random_points(5, seed));
-    EXPECT_NEAR(hard::inverse_theta_energy(x), 17.5 / M_PI, 1e-9) << "seed " << seed;
+    EXPECT_NEAR(hard::inverse_theta_energy(x), 17.5 / std::numbers::pi, 1e-9) << "seed " << seed;
     EXPECT_LT(hard::dot_error(x), kCpuDotTol) << "seed " << seed;
   }
 }
@@ -102,7 +103,7 @@ TEST_F(TinyN, FourPointsHaveASecondMinimumTheSquare) {
     EXPECT_NEAR(dx[k], square[k], kCpuDotTol);
     EXPECT_NEAR(dg[k], square[k], kGpuDotTol);
   }
-  EXPECT_NEAR(hard::inverse_theta_energy(x), 10.0 / M_PI, 1e-8);  // first order in the residual
+  EXPECT_NEAR(hard::inverse_theta_energy(x), 10.0 / std::numbers::pi, 1e-8);  // first order in the residual
   // A square pushed 1e-2 rad out of its plane returns to it: a minimum, not a saddle.
   Points pushed = {{1, 0, 0.01}, {0, 1, -0.01}, {-1, 0, 0.01}, {0, -1, -0.01}};
   for (auto& p : pushed) p = glm::normalize(p);

@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "device/device.h"
@@ -279,7 +280,7 @@ int tiny_cosine(int, char**) {
       std::printf("cosine N=%-2u seed %d: %s after %u iterations, largest pair dot %.4f (min angle %.2f deg), "
                   "dot error vs the inverse-square optimum %.2e\n",
                   n, seed, std::string(stop_reason_name(r.reason)).c_str(), r.iterations, d.back(),
-                  std::acos(d.back()) * 180 / M_PI, hard::dot_error(c.positions()));
+                  std::acos(d.back()) * 180 / std::numbers::pi, hard::dot_error(c.positions()));
     }
   return 0;
 }

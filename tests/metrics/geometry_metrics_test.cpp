@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "metrics/cap_discrepancy.h"
 #include "metrics/covering.h"
@@ -16,7 +17,6 @@
 namespace sbn {
 namespace {
 
-constexpr double kPi = 3.141592653589793238;
 const double kPhi = (1 + std::sqrt(5.0)) / 2;
 
 Points octahedron() { return {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}}; }
@@ -71,7 +71,7 @@ Points random_cap_cluster(uint32_t in_cap, uint32_t elsewhere, uint64_t seed) {
 TEST(Energy, SphericalFibonacci64MatchesPaper) { EXPECT_NEAR(energy(fibonacci_points(64)), 4.0161e-2, 5e-6); }
 
 TEST(Separation, Polyhedra) {
-  EXPECT_NEAR(min_separation(octahedron()).angle, kPi / 2, 1e-15);
+  EXPECT_NEAR(min_separation(octahedron()).angle, std::numbers::pi / 2, 1e-15);
   EXPECT_NEAR(min_separation(cube()).angle, std::acos(1.0 / 3.0), 1e-15);
   EXPECT_NEAR(min_separation(icosahedron()).angle, std::atan(2.0), 1e-15);
   EXPECT_TRUE(std::isinf(min_separation({{0, 0, 1}}).angle));
@@ -96,7 +96,7 @@ TEST(Covering, Polyhedra) {
   EXPECT_NEAR(covering_radius(cube()).radius, face_octa, 1e-14);  // face centre (1,0,0) to a vertex
   // Icosahedron: face centre (1,1,1)/sqrt3 to (0,1,phi)/|.|: cos = phi^2 / sqrt(3 (phi + 2)).
   EXPECT_NEAR(covering_radius(icosahedron()).radius, std::acos(kPhi * kPhi / std::sqrt(3 * (kPhi + 2))), 1e-14);
-  EXPECT_NEAR(mesh_ratio(o.radius, kPi / 2), face_octa / (kPi / 4), 1e-15);
+  EXPECT_NEAR(mesh_ratio(o.radius, std::numbers::pi / 2), face_octa / (std::numbers::pi / 4), 1e-15);
 }
 
 TEST(Covering, MatchesBruteForceOnRandomAndClusteredSets) {
@@ -118,7 +118,7 @@ TEST(Covering, ExactBoundsProbeOnLargerSets) {
     EXPECT_TRUE(exact.exact);
     EXPECT_LE(probe.radius, exact.radius + 1e-15);
     EXPECT_GT(probe.radius, exact.radius - 5e-3);
-    double nearest = kPi;  // the hole really is that far from every point
+    double nearest = std::numbers::pi;  // the hole really is that far from every point
     for (const auto& x : p) nearest = std::min(nearest, angle(exact.hole, x));
     EXPECT_NEAR(nearest, exact.radius, 1e-12);
   }
@@ -127,16 +127,16 @@ TEST(Covering, ExactBoundsProbeOnLargerSets) {
 TEST(Covering, HolesOfAHemisphereOrMoreFallBackToProbes) {
   Covering one = covering_radius({{0, 0, 1}});
   EXPECT_FALSE(one.exact);
-  EXPECT_NEAR(one.radius, kPi, 0.02);
+  EXPECT_NEAR(one.radius, std::numbers::pi, 0.02);
   Covering two = covering_radius({{0, 0, 1}, {0, 0, -1}});
   EXPECT_FALSE(two.exact);
-  EXPECT_NEAR(two.radius, kPi / 2, 1e-4);  // the probes nearest the equator sit at z = +-1/65536
+  EXPECT_NEAR(two.radius, std::numbers::pi / 2, 1e-4);  // the probes nearest the equator sit at z = +-1/65536
   Points north;
   for (const auto& x : random_points(400, 5))
     if (x.z > 0.2) north.push_back(x);
   Covering n = covering_radius(north);
   EXPECT_FALSE(n.exact);
-  EXPECT_GT(n.radius, kPi / 2);
+  EXPECT_GT(n.radius, std::numbers::pi / 2);
 }
 
 TEST(CapDiscrepancy, KnownExtremes) {

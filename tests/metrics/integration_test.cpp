@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "metrics/integration.h"
 #include "metrics/quality.h"
@@ -12,8 +13,6 @@
 
 namespace sbn {
 namespace {
-
-constexpr double kPi = 3.141592653589793238;
 
 struct Rule {
   Points x;
@@ -25,7 +24,7 @@ struct Rule {
 Rule product_rule(int nz, int nphi) {
   Rule r;
   for (int i = 0; i < nz; ++i) {
-    double z = std::cos(kPi * (i + 0.75) / (nz + 0.5)), dp = 0;
+    double z = std::cos(std::numbers::pi * (i + 0.75) / (nz + 0.5)), dp = 0;
     for (int it = 0; it < 100; ++it) {
       double p = legendre(nz, z), q = legendre(nz - 1, z);
       dp = nz * (z * p - q) / (z * z - 1);
@@ -36,9 +35,9 @@ Rule product_rule(int nz, int nphi) {
     dp = nz * (z * legendre(nz, z) - legendre(nz - 1, z)) / (z * z - 1);
     double wz = 2 / ((1 - z * z) * dp * dp);
     for (int j = 0; j < nphi; ++j) {
-      double phi = 2 * kPi * (j + 0.5) / nphi, s = std::sqrt(1 - z * z);
+      double phi = 2 * std::numbers::pi * (j + 0.5) / nphi, s = std::sqrt(1 - z * z);
       r.x.push_back({s * std::cos(phi), s * std::sin(phi), z});
-      r.w.push_back(wz * 2 * kPi / nphi);
+      r.w.push_back(wz * 2 * std::numbers::pi / nphi);
     }
   }
   return r;
@@ -73,10 +72,10 @@ TEST(Integration, RandomRotationsAreRotations) {
 TEST(Integration, PolynomialIntegralIsExactUnderAnExactRule) {
   Rule r = product_rule(4, 8);  // degree 6 needs 2 nz > 6 and nphi > 6
   const auto& poly = named("polynomial");
-  EXPECT_NEAR(poly.exact, 216 * kPi / 35, 1e-15);
-  EXPECT_NEAR(apply(r, poly, glm::dmat3(1)), 216 * kPi / 35, 1e-13);
+  EXPECT_NEAR(poly.exact, 216 * std::numbers::pi / 35, 1e-15);
+  EXPECT_NEAR(apply(r, poly, glm::dmat3(1)), 216 * std::numbers::pi / 35, 1e-13);
   Rng rng(1);
-  for (int k = 0; k < 5; ++k) EXPECT_NEAR(apply(r, poly, random_rotation(rng)), 216 * kPi / 35, 1e-13);
+  for (int k = 0; k < 5; ++k) EXPECT_NEAR(apply(r, poly, random_rotation(rng)), 216 * std::numbers::pi / 35, 1e-13);
 }
 
 TEST(Integration, EveryStatedIntegralHoldsUnderAFineRule) {
@@ -87,10 +86,10 @@ TEST(Integration, EveryStatedIntegralHoldsUnderAFineRule) {
     if (f.name.rfind("cap_", 0) == 0) continue;  // discontinuous: checked below
     EXPECT_NEAR(apply(r, f, rot), f.exact, 1e-9) << f.name;
   }
-  EXPECT_NEAR(apply(r, named("cap_step"), glm::dmat3(1)), 2 * kPi, 1e-11);  // nodes symmetric in z
+  EXPECT_NEAR(apply(r, named("cap_step"), glm::dmat3(1)), 2 * std::numbers::pi, 1e-11);  // nodes symmetric in z
   // Spherical Fibonacci with 4 | N has exactly N/2 points above z = 0 and N/4 above z = 1/2.
-  EXPECT_NEAR(integrate(fibonacci_points(1000), named("cap_step"), glm::dmat3(1)), 2 * kPi, 1e-13);
-  EXPECT_NEAR(integrate(fibonacci_points(1000), named("cap_60"), glm::dmat3(1)), kPi, 1e-13);
+  EXPECT_NEAR(integrate(fibonacci_points(1000), named("cap_step"), glm::dmat3(1)), 2 * std::numbers::pi, 1e-13);
+  EXPECT_NEAR(integrate(fibonacci_points(1000), named("cap_60"), glm::dmat3(1)), std::numbers::pi, 1e-13);
 }
 
 TEST(Integration, EqualWeightEstimatesConverge) {
@@ -113,7 +112,7 @@ TEST(Integration, ZonalHarmonicErrorsMatchThePowerSpectrum) {
   for (const auto& e : errors) {
     if (e.name.rfind("ylm_", 0) != 0) continue;
     uint32_t l = uint32_t(std::stoi(e.name.substr(4)));
-    EXPECT_NEAR(e.rms / std::sqrt(4 * kPi * spectrum[l] / 64), 1.0, 0.08) << e.name;
+    EXPECT_NEAR(e.rms / std::sqrt(4 * std::numbers::pi * spectrum[l] / 64), 1.0, 0.08) << e.name;
   }
 }
 

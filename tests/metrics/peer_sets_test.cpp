@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 
 #include "sets/healpix.h"
@@ -12,8 +13,6 @@
 
 namespace sbn {
 namespace {
-
-constexpr double kPi = 3.141592653589793238;
 
 TEST(PeerSets, RadicalInversesByHand) {
   // i in binary -> mirrored digits: 1 = .1, 2 = .01, 3 = .11, 4 = .001, 5 = .101, 6 = .011
@@ -98,7 +97,7 @@ TEST(PeerSets, HealpixNside1IsThreeRingsOfFour) {
   const double z[] = {2.0 / 3, 0.0, -2.0 / 3};
   for (int r = 0; r < 3; ++r)
     for (int j = 0; j < 4; ++j) EXPECT_NEAR(p[4 * r + j].z, z[r], 1e-15);
-  EXPECT_NEAR(std::atan2(p[0].y, p[0].x), kPi / 4, 1e-15);  // ring 1 starts at pi/4 ...
+  EXPECT_NEAR(std::atan2(p[0].y, p[0].x), std::numbers::pi / 4, 1e-15);  // ring 1 starts at pi/4 ...
   EXPECT_NEAR(std::atan2(p[4].y, p[4].x), 0.0, 1e-15);      // ... the equator at 0
 }
 

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "metrics/pair_correlation.h"
 #include "metrics/spectrum.h"
@@ -9,8 +10,6 @@
 
 namespace sbn {
 namespace {
-
-constexpr double kPi = 3.141592653589793238;
 
 TEST(Spectrum, LegendreByHand) {
   EXPECT_EQ(legendre(0, 0.3), 1.0);
@@ -61,7 +60,7 @@ TEST(Spectrum, RandomIsWhiteFibonacciIsBlue) {
 
 TEST(PairCorrelation, RandomPointsAreUncorrelated) {
   Points p = random_points(3000, 6);
-  auto all = pair_correlation(p, 20, kPi);
+  auto all = pair_correlation(p, 20, std::numbers::pi);
   ASSERT_EQ(all.g.size(), 20u);
   ASSERT_EQ(all.edges.size(), 21u);
   uint64_t total = 0;
@@ -76,7 +75,7 @@ TEST(PairCorrelation, RandomPointsAreUncorrelated) {
 
 TEST(PairCorrelation, OctahedronByHand) {
   Points o = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  auto pc = pair_correlation(o, 3, kPi);  // 12 pairs at pi/2, 3 at pi
+  auto pc = pair_correlation(o, 3, std::numbers::pi);  // 12 pairs at pi/2, 3 at pi
   EXPECT_EQ(pc.pairs[0], 0u);
   EXPECT_EQ(pc.pairs[1], 12u);
   EXPECT_EQ(pc.pairs[2], 3u);
@@ -88,7 +87,7 @@ TEST(PairCorrelation, OctahedronByHand) {
 
 TEST(PairCorrelation, BlueNoiseHasAnEmptyCore) {
   Points f = fibonacci_points(4096);
-  const double spacing = std::sqrt(4 * kPi / 4096);
+  const double spacing = std::sqrt(4 * std::numbers::pi / 4096);
   auto pc = pair_correlation(f, 16, 2 * spacing);
   for (size_t k = 0; k < 4; ++k) EXPECT_EQ(pc.pairs[k], 0u) << k;  // below half the spacing
 }

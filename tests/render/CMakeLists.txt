@@ -1,8 +1,4 @@
 # Renderer tests: fast; the Vulkan ones on lavapipe with validation (SBN_TEST_ENV).
-if(NOT TARGET sbn_render)
-  return()  # render part skipped (its packages are missing)
-endif()
-
 add_executable(render_core_tests image_test.cpp scene_test.cpp reference_test.cpp output_pair_test.cpp)
 target_include_directories(render_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(render_core_tests PRIVATE sbn_render_core GTest::gtest_main)

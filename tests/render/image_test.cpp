@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <glm/geometric.hpp>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -199,7 +200,7 @@ TEST(Sky, DiscDeliversTheRequestedIrradiance) {
   p.sun_irradiance = 5.0;
   const glm::dvec3 sun = sun_direction(p);
   double e = 0.0;
-  const double pi = 3.14159265358979323846;
+  const double pi = std::numbers::pi;
   for (uint32_t y = 0; y < p.height; ++y)
     for (uint32_t x = 0; x < p.width; ++x) {
       glm::dvec3 d = equirect_direction((x + 0.5) / p.width, (y + 0.5) / p.height);

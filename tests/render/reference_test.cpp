@@ -5,14 +5,13 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <numbers>
 
 #include "render/reference.h"
 #include "render/sky.h"
 
 namespace sbn::render::test {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Image test_sky(double sun_radius) {
   SkyParams p;
@@ -43,7 +42,7 @@ double brute_force_irradiance(const Image& env, const glm::dvec3& n, int s) {
   const int w = int(env.width) * s, h = int(env.height) * s;
   double e = 0.0;
   for (int y = 0; y < h; ++y) {
-    double omega = (2.0 * kPi / w) * (std::cos(kPi * y / h) - std::cos(kPi * (y + 1) / h));
+    double omega = (2.0 * std::numbers::pi / w) * (std::cos(std::numbers::pi * y / h) - std::cos(std::numbers::pi * (y + 1) / h));
     for (int x = 0; x < w; ++x) {
       double u = (x + 0.5) / w, v = (y + 0.5) / h;
       glm::dvec3 c = bilinear_env(env, u, v);
@@ -61,7 +60,7 @@ TEST(Reference, ConstantMapSumsToTheSphere) {
     p.directions = k;
     Quadrature q = environment_quadrature(env, p);
     EXPECT_LE(q.size(), k);
-    EXPECT_NEAR(total(q).x, 4.0 * kPi, 4.0 * kPi * 1e-6) << k;
+    EXPECT_NEAR(total(q).x, 4.0 * std::numbers::pi, 4.0 * std::numbers::pi * 1e-6) << k;
     for (uint32_t i = 0; i < q.size(); ++i) EXPECT_NEAR(glm::length(glm::vec3(q.entries[2 * i])), 1.0f, 1e-6f);
   }
 }

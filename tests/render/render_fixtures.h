@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -79,7 +80,7 @@ inline Scene facing_quads_scene() {
   Scene s;
   uint32_t m = s.add_material({glm::vec4(0.8f), -1});
   add_ground(s, glm::mat4(1.0f), m, 1.0f);
-  add_ground(s, glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)), 3.14159265f, glm::vec3(1, 0, 0)), m,
+  add_ground(s, glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)), std::numbers::pi_v<float>, glm::vec3(1, 0, 0)), m,
              1.0f);
   return s;
 }

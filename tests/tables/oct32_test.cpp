@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "sets/rng.h"
 #include "tables/oct32.h"
@@ -27,7 +28,7 @@ TEST(Oct32, MaxAngularErrorOn2MRandomVectors) {
     double dot = double(v[0]) * d[0] + double(v[1]) * d[1] + double(v[2]) * d[2];
     max_rad = std::fmax(max_rad, std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), dot));
   }
-  double max_deg = max_rad * 180.0 / 3.14159265358979323846;
+  double max_deg = max_rad * 180.0 / std::numbers::pi;
   std::printf("oct32 max angular error over 2M random vectors: %.3g deg (%.3g rad)\n", max_deg, max_rad);
   EXPECT_LT(max_deg, 0.0026);  // measured 0.00247; plain rounding gives 0.00369
 }

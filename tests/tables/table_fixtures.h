@@ -5,12 +5,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <string>
 
 #include "tables/table.h"
@@ -25,7 +27,7 @@ inline Table fibonacci_table(uint32_t n, Encoding encoding = Encoding::Float32) 
   t.energy = 0.0140101234567;
   t.law = "inverse-square";
   t.encoding = encoding;
-  const double golden = (1.0 + std::sqrt(5.0)) / 2.0, pi = 3.14159265358979323846;
+  const double golden = (1.0 + std::sqrt(5.0)) / 2.0, pi = std::numbers::pi;
   for (uint32_t i = 0; i < n; ++i) {
     double z = 1.0 - (2.0 * i + 1.0) / n, r = std::sqrt(1.0 - z * z), phi = 2.0 * pi * i / golden;
     t.xyz.insert(t.xyz.end(), {float(r * std::cos(phi)), float(r * std::sin(phi)), float(z)});
@@ -80,10 +82,6 @@ inline int run_command(const std::string& command, std::string* output = nullptr
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-inline uint32_t bits(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, 4);
-  return u;
-}
+inline uint32_t bits(float f) { return std::bit_cast<uint32_t>(f); }
 
 }  // namespace sbn::test
