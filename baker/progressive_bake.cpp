@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "metrics/energy.h"
+#include "util/conjectured_optimum.h"
 #include "metrics/prefix_energy.h"
 #include "metrics/structure.h"
 
@@ -30,7 +31,7 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
   double worst = 0;
   uint32_t worst_k = from;
   for (uint32_t k = from; k <= n; ++k) {
-    double r = e[k - 1] / conjectured_optimal_energy(k);
+    double r = e[k - 1] / conjectured_optimum(k);
     ratios.push_back(r);
     if (r > worst) worst = r, worst_k = k;
   }
@@ -47,7 +48,7 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
     all_free = all_free && !st.structured;
     nlohmann::json c = {{"k", k},
                         {"energy", e[k - 1]},
-                        {"ratio_to_optimum", e[k - 1] / conjectured_optimal_energy(k)},
+                        {"ratio_to_optimum", e[k - 1] / conjectured_optimum(k)},
                         {"spectral_roughness", st.roughness},
                         {"roughness_judged", st.roughness_judged},
                         {"verdict", st.verdict}};

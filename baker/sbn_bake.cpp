@@ -16,6 +16,7 @@
 #include "tables/manifest.h"
 #include "tables/sha256.h"
 #include "tuner.h"
+#include "util/conjectured_optimum.h"
 #include "util/directory_lock.h"
 #include "util/directory_swap.h"
 
@@ -203,7 +204,8 @@ int bake(int argc, char** argv) {
                        "to re-bake them (nothing was changed)");
   }
 
-  TableSetOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion};
+  TableSetOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion,
+                       "spherical blue noise"};
   auto t0 = Clock::now();
   // Cost model for the time-left estimate: the all-pairs work, plus a fixed cost per size
   // (pipeline creation and shader compilation) worth about 450^2 pairs.
@@ -230,7 +232,7 @@ int bake(int argc, char** argv) {
       work_done += cost(n);
       const nlohmann::json& pre = pb.tuning["prefixes"];
       std::fprintf(stderr, "[%zu/%zu] N=%u progressive E=%.6e (optimum ratio %.5f; prefixes k >= %u: worst %.4f at k=%u, "
-                   "median %.4f) %.1fs\n", idx + 1, sizes.size(), n, pb.energy, pb.energy / conjectured_optimal_energy(n),
+                   "median %.4f) %.1fs\n", idx + 1, sizes.size(), n, pb.energy, pb.energy / conjectured_optimum(n),
                    pre["from_k"].get<uint32_t>(), pre["worst_ratio_to_optimum"].get<double>(),
                    pre["worst_k"].get<uint32_t>(), pre["median_ratio_to_optimum"].get<double>(), pb.seconds);
       if (!(pb.energy < fib)) {
@@ -273,7 +275,7 @@ int bake(int argc, char** argv) {
     double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     double left = work_done > 0 ? elapsed * (work_total - work_done) / work_done : 0;
     std::fprintf(stderr, "[%zu/%zu] N=%u best qs=%.4g E=%.6e (Fibonacci %.6e, optimum ratio %.5f) %.1fs, ~%.0fs left\n",
-                 idx + 1, sizes.size(), n, r.best.qs, r.best.energy, fib, r.best.energy / conjectured_optimal_energy(n),
+                 idx + 1, sizes.size(), n, r.best.qs, r.best.energy, fib, r.best.energy / conjectured_optimum(n),
                  r.seconds, left);
     if (!(r.best.energy < fib)) {
       std::fprintf(stderr, "sbn-bake: N=%u: best energy %.6e is not below spherical Fibonacci's %.6e; not written\n",

@@ -11,6 +11,7 @@
 
 #include "cli/args.h"
 #include "metrics/energy.h"
+#include "util/conjectured_optimum.h"
 #include "metrics/prefix_energy.h"
 #include "sets/point_file.h"
 #include "simulation/progressive_build.h"
@@ -63,7 +64,7 @@ int run(int argc, char** argv) {
   uint32_t worst_k = 0;
   std::string csv = "k,energy,ratio_to_conjectured\n";
   for (uint32_t k = 16; k <= n; ++k) {
-    double r = e[k - 1] / sbn::conjectured_optimal_energy(k);
+    double r = e[k - 1] / sbn::conjectured_optimum(k);
     if (r > worst) worst = r, worst_k = k;
     char line[96];
     std::snprintf(line, sizeof line, "%u,%.12e,%.6f\n", k, e[k - 1], r);
@@ -80,13 +81,13 @@ int run(int argc, char** argv) {
   double worst_pow2 = 0;
   uint32_t worst_pow2_k = 0;
   std::vector<double> ratios;
-  for (uint32_t k = 16; k <= n; ++k) ratios.push_back(e[k - 1] / sbn::conjectured_optimal_energy(k));
+  for (uint32_t k = 16; k <= n; ++k) ratios.push_back(e[k - 1] / sbn::conjectured_optimum(k));
   std::vector<double> sorted = ratios;
   std::sort(sorted.begin(), sorted.end());
   for (uint32_t k = 16; k <= n; k *= 2) {
     double rs = standalone.count(k) ? e[k - 1] / standalone[k] : 0;
     if (k < n && rs > worst_pow2) worst_pow2 = rs, worst_pow2_k = k;
-    std::fprintf(stderr, "  k=%u ratio=%.5f to_standalone=%.5f\n", k, e[k - 1] / sbn::conjectured_optimal_energy(k), rs);
+    std::fprintf(stderr, "  k=%u ratio=%.5f to_standalone=%.5f\n", k, e[k - 1] / sbn::conjectured_optimum(k), rs);
   }
   double full_rs = standalone.count(n) ? e[n - 1] / standalone[n] : 0;
   // One CSV row: label,N,seconds,worst_ratio,worst_k,median_ratio,worst_pow2_to_standalone,its k,full_to_standalone

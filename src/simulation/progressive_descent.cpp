@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "metrics/energy.h"
+#include "util/conjectured_optimum.h"
 #include "metrics/prefix_energy.h"
 #include "simulation/chord_sum.h"
 
@@ -42,7 +43,7 @@ struct Problem {
     if (!(total > 0)) throw std::invalid_argument("descend_progressive: all prefix weights are zero");
     double tail = 0;
     for (size_t k = n; k >= 1; --k) {  // later_weight[j] sums the prefixes k >= j + 1
-      double target = conjectured_optimal_energy(k);
+      double target = conjectured_optimum(k);
       double a = w[k - 1] / (target * target * total);
       constant += a * 4.0 / 3.0;
       tail += a / (double(k) * double(k));
@@ -76,7 +77,7 @@ double objective(const Points& points, const std::vector<double>& w) {
   double total = 0, f = 0;
   for (size_t k = 1; k <= points.size(); ++k) {
     if (w[k - 1] == 0) continue;
-    double r = e[k - 1] / conjectured_optimal_energy(k);
+    double r = e[k - 1] / conjectured_optimum(k);
     f += w[k - 1] * r * r;
     total += w[k - 1];
   }

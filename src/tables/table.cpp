@@ -8,13 +8,13 @@
 
 namespace sbn {
 
-std::string default_table_name(uint32_t n, bool progressive) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, progressive ? "sbn_progressive_%04u" : "sbn_%04u", n);
-  return buf;
+std::string table_name(const std::string& set, uint32_t n) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "_%04u", n);
+  return set + buf;
 }
 
-std::string table_name(const Table& table) { return table.name.empty() ? default_table_name(table.n, table.progressive) : table.name; }
+std::string table_name(const Table& table) { return table.name.empty() ? table_name(table.progressive ? "sbn_progressive" : "sbn", table.n) : table.name; }
 
 const char* encoding_name(Encoding encoding) { return encoding == Encoding::Oct32 ? "oct32" : "float32"; }
 
@@ -59,11 +59,6 @@ std::vector<float> stored_points(const Table& t) {
   std::vector<float> out(t.xyz.size());
   for (size_t i = 0; i + 2 < t.xyz.size(); i += 3) decode_oct32(encode_oct32(&t.xyz[i]), &out[i]);
   return out;
-}
-
-double conjectured_optimum(uint32_t n) {
-  double r = std::sqrt(double(n));
-  return 0.8936 / (r * std::sqrt(r));  // N^(3/4) = sqrt(N) * N^(1/4)
 }
 
 }  // namespace sbn

@@ -15,13 +15,15 @@ struct Table {
   std::string law;      // force law name, e.g. "inverse-square"
   Encoding encoding = Encoding::Float32;
   std::vector<float> xyz;  // 3n floats, unit vectors
-  std::string name;        // file stem and symbol prefix; empty = default_table_name(n, progressive)
+  std::string name;        // file stem and symbol prefix; empty = table_name("sbn", n)
+                           // or, progressive, table_name("sbn_progressive", n)
   bool progressive = false;  // every prefix is a good set of its own size (docs/progressive.md)
 };
 
-// "sbn_0256": zero-padded to 4 digits so file listings sort by N up to 9999.
-// "sbn_progressive_4096" for a progressive table.
-std::string default_table_name(uint32_t n, bool progressive = false);
+// The naming rule of every table file: "<set>_<N>", N zero-padded to 4 digits so file
+// listings sort by N up to 9999 ("sbn_0256", "fibonacci_0032"). src/render/render.cmake
+// (sbn_table_name) must name the files the same way; tests/render checks that it does.
+std::string table_name(const std::string& set, uint32_t n);
 std::string table_name(const Table& table);
 const char* encoding_name(Encoding encoding);
 // Parses "float32" or "oct32"; throws std::invalid_argument.
@@ -36,9 +38,5 @@ void validate_table(const Table& table);
 // The floats a reader gets back from the .bin: xyz itself for float32, decode(encode(xyz))
 // for oct32. Headers print these, so header and .bin always agree.
 std::vector<float> stored_points(const Table& table);
-
-// Conjectured optimum of eq. 4, 0.8936 * N^(-3/4), computed with sqrt only (correctly
-// rounded everywhere, unlike pow) so manifests are identical across platforms.
-double conjectured_optimum(uint32_t n);
 
 }  // namespace sbn

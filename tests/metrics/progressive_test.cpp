@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "metrics/energy.h"
+#include "util/conjectured_optimum.h"
 #include "metrics/prefix_energy.h"
 #include "sets/basic_sets.h"
 #include "simulation/chord_sum.h"
@@ -108,7 +109,7 @@ TEST(ProgressiveBuild, EveryPrefixOf256IsNearTheOptimum) {
   ASSERT_EQ(b.points.size(), 256u);
   std::vector<double> e = prefix_energies(b.points);
   std::vector<double> ratios;
-  for (uint32_t k = 16; k <= 256; ++k) ratios.push_back(e[k - 1] / conjectured_optimal_energy(k));
+  for (uint32_t k = 16; k <= 256; ++k) ratios.push_back(e[k - 1] / conjectured_optimum(k));
   for (uint32_t k = 16; k <= 256; k *= 2) EXPECT_LT(ratios[k - 16], 1.12) << "k = " << k;
   EXPECT_LT(*std::max_element(ratios.begin(), ratios.end()), 1.35);
   std::nth_element(ratios.begin(), ratios.begin() + ratios.size() / 2, ratios.end());

@@ -1,15 +1,11 @@
 # Renderer tests: fast; the Vulkan ones on lavapipe with validation (SBN_TEST_ENV).
-if(NOT TARGET sbn_render)
-  return()  # render part skipped (its packages are missing)
-endif()
-
-add_executable(render_core_tests test_image.cpp test_scene.cpp test_reference.cpp test_output_pair.cpp)
+add_executable(render_core_tests image_test.cpp scene_test.cpp reference_test.cpp output_pair_test.cpp)
 target_include_directories(render_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(render_core_tests PRIVATE sbn_render_core GTest::gtest_main)
 target_compile_definitions(render_core_tests PRIVATE SBN_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 gtest_discover_tests(render_core_tests TEST_PREFIX render. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
 
-add_executable(render_vulkan_tests test_render.cpp)
+add_executable(render_vulkan_tests render_test.cpp)
 target_include_directories(render_vulkan_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(render_vulkan_tests PRIVATE sbn_render sbn_table_manifest GTest::gtest_main)
 gtest_discover_tests(render_vulkan_tests TEST_PREFIX render. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")

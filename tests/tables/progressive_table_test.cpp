@@ -22,7 +22,7 @@ Table progressive_table(uint32_t n) {
 ScratchDir write_mixed_set() {
   auto dir = scratch_dir();
   std::vector<TableSetEntry> set = {{fibonacci_table(64)}, {progressive_table(64)}, {progressive_table(2000)}};
-  write_table_set(dir.string(), set, {kCommand, "sbn-bake test"});
+  write_table_set(dir.string(), set, {kCommand, "sbn-bake test", "spherical blue noise"});
   return dir;
 }
 
