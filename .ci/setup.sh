@@ -28,7 +28,10 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build
 
 case "$mode" in
-  bake) ./build/baker/sbn-bake --sizes 32..4096 --out tables "${@:2}" ;;
+  # The progressive table first, so the plain bake writes the index header and the manifest
+  # last (their "Regenerate with" is then the plain command; both bakes keep what is current).
+  bake) ./build/baker/sbn-bake --progressive --sizes 4096 --out tables "${@:2}" &&
+        ./build/baker/sbn-bake --sizes 32..4096 --out tables "${@:2}" ;;
   test) cd build && ctest --output-on-failure ;;
   *) echo "usage: $0 bake|test" >&2; exit 2 ;;
 esac

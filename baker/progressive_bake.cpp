@@ -17,8 +17,8 @@ ProgressiveOptions default_progressive_options() {
   o.reorder_passes = 1;
   o.weights.min_prefix = 16;
   o.weights.every_prefix = 1;
-  o.weights.power_of_two = 4;
-  o.weights.full_set = 0.25;
+  o.weights.power_of_two = 8;
+  o.weights.full_set = 2;
   o.descent.max_iterations = 500;  // per descent; more changes the prefixes by < 0.5% (docs/progressive.md)
   return o;
 }

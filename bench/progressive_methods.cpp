@@ -21,7 +21,7 @@ namespace {
 int run(int argc, char** argv) {
   sbn::Args args(argc, argv,
                  {"n", "seed", "candidates", "min-prefix", "every", "power-of-two", "full-set", "iterations", "stall", "out",
-                  "csv", "input", "only", "growth", "reorder", "final", "standalone", "label"}, {"order"});
+                  "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label"}, {"order"});
   uint32_t n = uint32_t(args.integer("n", 1024, 2, 65536));
   sbn::ProgressiveOptions o;
   o.seed = uint64_t(args.integer("seed", 1, 0, 1 << 30));
@@ -29,6 +29,7 @@ int run(int argc, char** argv) {
   o.weights.min_prefix = uint32_t(args.integer("min-prefix", 16, 1, 65536));
   o.reorder_passes = uint32_t(args.integer("reorder", 0, 0, 100));
   o.final_passes = uint32_t(args.integer("final", 0, 0, 100));
+  o.movable_levels = uint32_t(args.integer("movable", 0, 0, 100));
   o.growth = args.number("growth", 2, 1.0001, 100);
   o.weights.every_prefix = args.number("every", 1, 0, 1e9);
   o.weights.power_of_two = args.number("power-of-two", 0, 0, 1e9);

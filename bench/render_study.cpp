@@ -61,9 +61,10 @@ int study(int argc, char** argv) {
   const std::vector<std::string> sets = split_list(args.get("sets", "sbn,fibonacci,hammersley,sobol,lp,random"));
   std::vector<uint32_t> sizes;
   for (const std::string& s : split_list(args.get("sizes", "16,32,64,128,256"))) sizes.push_back(uint32_t(std::stoul(s)));
-  std::vector<const TableVariant*> variants;
+  // (variant, directions): a progressive set's one table serves every size as a prefix.
+  std::vector<std::pair<const TableVariant*, uint32_t>> variants;
   for (const std::string& set : sets)
-    for (uint32_t n : sizes) variants.push_back(&find_variant(set, n));  // unknown ones fail before rendering
+    for (uint32_t n : sizes) variants.push_back({&find_variant(set, n), n});  // unknown ones fail before rendering
   const uint32_t rotations = uint32_t(args.integer("rotations", 16, 1, 100000));
   RenderOptions base;
   base.width = uint32_t(args.integer("width", 64, 16, 4096));
@@ -103,7 +104,7 @@ int study(int argc, char** argv) {
     auto t0 = std::chrono::steady_clock::now();
     Image image = renderer.render(v, o).image;
     const double seconds = seconds_since(t0);
-    row(regime, v.set, v.n, rotation, compare(image, reference, exposure), seconds);
+    row(regime, v.set, o.sample_count ? o.sample_count : v.n, rotation, compare(image, reference, exposure), seconds);
   };
   for (const auto& [name, env] : envs) {
     env_name = name;
@@ -116,8 +117,9 @@ int study(int argc, char** argv) {
     row("reference-check", "reference", qp.directions, 0, compare(reference, fine, exposure), reference_seconds);
     std::fprintf(stderr, "sbn-render-study: %s / %s: reference %.1f s, check %.1f s\n", scene_name.c_str(),
                  env_name.c_str(), reference_seconds, seconds_since(t0));
-    for (const TableVariant* v : variants) {
+    for (const auto& [v, n] : variants) {
       RenderOptions o = base;
+      o.sample_count = v->progressive ? n : 0;
       measure("stored", *v, o, 0, reference);
       o.rotate = true;
       for (uint32_t r = 1; r <= rotations; ++r) {

@@ -50,11 +50,16 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
       b.points = random_points(size, o.seed);
     else
       insert_in_gaps(b.points, size - uint32_t(b.points.size()), o.candidates, o.seed + level);
-    ProgressiveResult r = descend_progressive(b.points, prefix_weights(size, o.weights), settings);
+    // The full-set weight belongs to the table's N only: given to every level's top it pulls
+    // each power of two towards its own standalone optimum at the cost of the one before.
+    PrefixWeights weights = o.weights;
+    if (level + 1 < sizes.size()) weights.full_set = 0;
+    settings.frozen = o.movable_levels > 0 && level >= o.movable_levels ? sizes[level - o.movable_levels] : 0;
+    ProgressiveResult r = descend_progressive(b.points, prefix_weights(size, weights), settings);
     b.points = std::move(r.points);
     for (uint32_t pass = 0; pass < o.reorder_passes && level > 0; ++pass) {
       order_tail_by_elimination(b.points, sizes[level - 1]);
-      ProgressiveResult again = descend_progressive(b.points, prefix_weights(size, o.weights), settings);
+      ProgressiveResult again = descend_progressive(b.points, prefix_weights(size, weights), settings);
       b.points = std::move(again.points);
       r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
       r.objective_after = again.objective_after, r.stop = again.stop;

@@ -37,6 +37,7 @@ struct Problem {
   Soa unit, grad;
   std::vector<double> later_weight;
   double constant = 0;
+  size_t frozen = 0;
   Problem(size_t n_, const std::vector<double>& w) : n(n_), unit(n_), grad(n_), later_weight(n_, 0.0) {
     double total = 0;
     for (double x : w) total += x;
@@ -62,6 +63,10 @@ lbfgsfloatval_t evaluate(void* instance, const lbfgsfloatval_t* y, lbfgsfloatval
   }
   double sum = weighted_chord_sum_and_gradient(pr.unit, pr.later_weight, pr.grad);
   for (size_t i = 0; i < pr.n; ++i) {
+    if (i < pr.frozen) {
+      g[3 * i] = g[3 * i + 1] = g[3 * i + 2] = 0;
+      continue;
+    }
     double gx = -pr.grad.x[i], gy = -pr.grad.y[i], gz = -pr.grad.z[i];
     double ux = pr.unit.x[i], uy = pr.unit.y[i], uz = pr.unit.z[i];
     double radial = gx * ux + gy * uy + gz * uz;
@@ -97,6 +102,7 @@ ProgressiveResult descend_progressive(const Points& start, const std::vector<dou
   if (weights.size() != n) throw std::invalid_argument("descend_progressive: one weight per prefix size");
   auto t0 = std::chrono::steady_clock::now();
   Problem pr(n, weights);
+  pr.frozen = std::min<size_t>(s.frozen, n);
   lbfgsfloatval_t* y = lbfgs_malloc(int(3 * n));
   if (!y) throw std::bad_alloc();
   for (size_t i = 0; i < n; ++i) {

@@ -27,6 +27,7 @@ struct ProgressiveSettings {
   uint32_t max_iterations = 3000;
   double objective_stall = 1e-9;  // stop once 10 iterations lowered the objective by less, relative
   uint32_t memory = 30;
+  uint32_t frozen = 0;  // the first `frozen` points stay where they are
   std::function<void(uint32_t, double, double)> on_iteration;  // (iteration, objective, seconds)
 };
 

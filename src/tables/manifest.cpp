@@ -70,7 +70,7 @@ std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> t
     if (t.progressive) entries.back()["progressive"] = true;  // absent for plain tables: their bytes stay as they were
     files[name + ".bin"] = std::move(bin);
     files[name + ".h"] = std::move(header);
-    plain.push_back(t);
+    if (!t.progressive) plain.push_back(t);  // the index lists one table per N; include a progressive header by name
   }
   std::string index = format_index_header(plain, {tool, options.kind, options.command});
   json manifest = {{"format", "sbn-table-manifest"},

@@ -2,13 +2,16 @@
 // of eq. 4, and below the tables they replaced. Reads tables/ only; no Vulkan.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 
 #include "metrics/energy.h"
 #include "metrics/structure.h"
 #include "sets/basic_sets.h"
+#include "metrics/prefix_energy.h"
 #include "simulation/energy_descent.h"
 #include "tables/manifest.h"
+#include "util/conjectured_optimum.h"
 #include "tables/table_loader.h"
 
 namespace sbn {
@@ -35,7 +38,7 @@ TEST(CommittedTables, EverySizeIsBelowTheTableItReplaced) {
   for (const auto& [n, e_before] : before) {
     bool found = false;
     for (const auto& e : m.tables) {
-      if (e.n != n) continue;
+      if (e.n != n || e.progressive) continue;
       found = true;
       double e_now = energy(points_of(e));
       if (n == 32) {
@@ -52,6 +55,7 @@ TEST(CommittedTables, EveryTableIsStructureFree) {
   Manifest m = read_manifest(kDir + "/manifest.json");
   ASSERT_FALSE(m.tables.empty());
   for (const auto& e : m.tables) {
+    if (e.progressive) continue;  // its prefixes: CommittedTables.ProgressivePrefixes
     const auto& s = e.tuning.at("structure");
     EXPECT_FALSE(s.at("structured").get<bool>()) << e.name << ": " << s.at("verdict");
     EXPECT_EQ(e.tuning.at("start").get<std::string>().rfind("random:", 0), 0u) << e.name << ": not a random start";
@@ -72,9 +76,40 @@ TEST(CommittedTables, SmallTablesSitAtALocalMinimumOfEq4) {
   // bench/local_minimum_check.sh; here the sizes that take well under a second.
   Manifest m = read_manifest(kDir + "/manifest.json");
   for (const auto& e : m.tables) {
-    if (e.n > 256) continue;
+    if (e.n > 256 || e.progressive) continue;
     DescentResult r = descend_energy(points_of(e), {300, 0, 8});
     EXPECT_LE((r.energy_before - r.energy_after) / r.energy_before, 2e-6) << e.name;
+  }
+}
+
+// The committed progressive table, recomputed from its stored floats: the manifest's prefix
+// report is true, the full set is below spherical Fibonacci, every power-of-two prefix is
+// within 10% of the standalone table of its size (docs/progressive.md has the targets and
+// what they cost), and the prefixes from 512 on are structure-free by the spectral measure.
+TEST(CommittedTables, ProgressivePrefixes) {
+  Manifest m = read_manifest(kDir + "/manifest.json");
+  std::map<uint32_t, double> standalone;
+  const ManifestEntry* prog = nullptr;
+  for (const auto& e : m.tables) {
+    if (e.progressive) prog = &e;
+    else standalone[e.n] = e.energy;
+  }
+  ASSERT_NE(prog, nullptr) << "tables/ has no progressive table";
+  Points p = points_of(*prog);
+  std::vector<double> e = prefix_energies(p);
+  EXPECT_EQ(e.back(), prog->energy);
+  EXPECT_LT(e.back(), energy(fibonacci_points(prog->n)));
+  const auto& report = prog->tuning.at("prefixes");
+  double worst = 0;
+  for (uint32_t k = 16; k <= prog->n; ++k) worst = std::max(worst, e[k - 1] / conjectured_optimum(k));
+  EXPECT_DOUBLE_EQ(report.at("worst_ratio_to_optimum").get<double>(), worst);
+  for (uint32_t k = 32; k <= prog->n; k *= 2) {
+    ASSERT_TRUE(standalone.count(k)) << k;
+    EXPECT_LT(e[k - 1] / standalone[k], 1.10) << "k = " << k;
+    if (k >= kMinRoughnessN && k <= 2048) {
+      Points prefix(p.begin(), p.begin() + k);
+      EXPECT_LE(spectral_roughness(prefix), kMaxSpectralRoughness) << "k = " << k;
+    }
   }
 }
 

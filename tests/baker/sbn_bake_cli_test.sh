@@ -42,6 +42,24 @@ grep -q "start=fibonacci" "$dir/logf" && say "a lattice start was tried"
 grep -q "eq.4 descent: 5 iterations" "$dir/logf" || say "--descent-iterations 5 did not limit the descent"
 grep -q -- "--descent-iterations 5" "$dir/fib/sbn_0024.h" || say "regenerating command lacks --descent-iterations"
 
+# --progressive: sbn_progressive_0064 beside the plain tables (which stay byte for byte),
+# flagged in the .bin, the manifest and the header; the same bytes twice; a re-run keeps it.
+cp "$dir/a/sbn_0032.bin" "$dir/plain.bin"
+"$bake" --progressive --sizes 64 --out "$dir/a" 2>"$dir/logp" || say "--progressive failed: $(tail -3 "$dir/logp")"
+cmp -s "$dir/a/sbn_0032.bin" "$dir/plain.bin" || say "--progressive changed a plain table"
+"$table" verify "$dir/a/manifest.json" >/dev/null || say "verify after --progressive failed"
+grep -q '"progressive": true' "$dir/a/manifest.json" || say "manifest lacks progressive: true"
+grep -q '^#define SBN_PROGRESSIVE_0064_PROGRESSIVE 1$' "$dir/a/sbn_progressive_0064.h" || say "header lacks _PROGRESSIVE"
+grep -q "sbn_progressive" "$dir/a/sbn_tables.h" && say "the index header lists the progressive table"
+[ "$(od -An -tu4 -j20 -N4 "$dir/a/sbn_progressive_0064.bin" | tr -d ' ')" = 1 ] || say "flags word is not 1"
+grep -q "worst .* median" "$dir/logp" || say "--progressive did not report its prefixes"
+"$bake" --progressive --sizes 64 --out "$dir/p2" 2>/dev/null || say "second --progressive bake failed"
+cmp -s "$dir/a/sbn_progressive_0064.bin" "$dir/p2/sbn_progressive_0064.bin" || say "--progressive bytes differ between bakes"
+"$bake" --progressive --sizes 64 --out "$dir/a" 2>"$dir/logq" || say "--progressive re-run failed"
+grep -q "current, kept" "$dir/logq" || say "--progressive re-run did not keep the table"
+"$bake" --progressive --law cosine --sizes 64 --out "$dir/a" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] || say "--progressive --law: exit $rc"
+
 # Bad input: one line, exit 2, nothing written.
 for spec in abc 0 4096..32 70000 32..64:0; do
   "$bake" --sizes "$spec" --out "$dir/bad" >"$dir/out" 2>"$dir/err"; rc=$?

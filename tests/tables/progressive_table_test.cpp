@@ -41,6 +41,8 @@ TEST(ProgressiveTable, FlagIsInTheBinTheManifestAndTheHeader) {
   std::string json = read_text(dir / "manifest.json");
   EXPECT_EQ(json.find("\"progressive\": false"), std::string::npos);
   EXPECT_EQ(read_text(dir / "sbn_0064.h").find("PROGRESSIVE"), std::string::npos);
+  // The index keeps one table per N: progressive headers are included by name.
+  EXPECT_EQ(read_text(dir / "sbn_tables.h").find("sbn_progressive_"), std::string::npos);
   EXPECT_NE(read_text(dir / "sbn_progressive_0064.h").find("#define SBN_PROGRESSIVE_0064_PROGRESSIVE 1\n"),
             std::string::npos);
 }
@@ -91,7 +93,7 @@ TEST(ProgressiveTable, GlslMacrosCompileOnBothPaths) {
   auto dir = write_mixed_set();
   for (const char* prelude : {"", "#define SBN_CONST_ARRAY_MAX_N 0\n"}) {
     std::string src = std::string("#version 450\n#extension GL_GOOGLE_include_directive : require\n") + prelude +
-                      "#include \"sbn_tables.h\"\nlayout(local_size_x = 8) in;\n"
+                      "#include \"sbn_progressive_2000.h\"\n#include \"sbn_progressive_0064.h\"\nlayout(local_size_x = 8) in;\n"
                       "layout(std430, binding = 0) writeonly buffer Out { float o[]; };\n"
                       "layout(std430, binding = 1) readonly buffer Count { uint count; };\n"
                       "layout(std430, binding = 2) SBN_PROGRESSIVE_2000_BUFFER;\n" +
