@@ -28,7 +28,8 @@ const TableVariant& find_variant(const std::string& set, uint32_t n, bool buffer
   for (uint32_t x : sizes) z += std::string(z.empty() ? "" : ", ") + (prefixes ? "1.." : "") + std::to_string(x);
   if (!sets.count(set)) throw std::invalid_argument("unknown point set '" + set + "' (built: " + s + ")");
   throw std::invalid_argument("no " + set + " table with " + std::to_string(n) + " directions in this build (built: " +
-                              z + "; more with cmake -DSBN_RENDER_SIZES=...)");
+                              z + (prefixes ? "; a larger one with sbn-bake --progressive into tables/)"
+                                            : "; more with cmake -DSBN_RENDER_SIZES=...)"));
 }
 
 }  // namespace sbn::render

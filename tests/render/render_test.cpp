@@ -105,6 +105,52 @@ TEST_F(Render, SphereUnderConstantEnvironmentIntegratesToTheAnalyticValue) {
   }
 }
 
+// The progressive table renders any sample count K from one table: the first K points with
+// weight 4 pi / K. On the analytic sphere the error falls as K grows, and K = N is the
+// table's own render bit for bit.
+TEST_F(Render, ProgressiveTableRendersAnySampleCount) {
+  Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f);
+  Renderer r(device(), s, constant_env(1.0f));
+  RenderOptions o;
+  o.width = o.height = 40;
+  o.camera = looking_at_origin(4.0f);
+  auto mask = hit_mask(s, r.bvh(), *o.camera, o.width, o.height);
+  const TableVariant& v = find_variant("sbn-progressive", 100);
+  ASSERT_TRUE(v.progressive);
+  EXPECT_EQ(&find_variant("sbn-progressive", 4096), &v);
+  struct Case {
+    uint32_t k;
+    double mean_tol, max_tol;  // relative to 0.8; measured values are printed
+  } cases[] = {{16, 0.05, 0.2}, {100, 0.025, 0.06}, {1000, 4e-3, 8e-3}, {4096, 2e-3, 3e-3}};
+  double previous_worst = 1e9;
+  for (const Case& c : cases) {
+    o.sample_count = c.k;
+    RenderResult res = r.render(v, o);
+    double sum = 0.0, worst = 0.0;
+    size_t hits = 0;
+    for (size_t p = 0; p < mask.size(); ++p)
+      for (int ch = 0; ch < 3; ++ch)
+        if (mask[p]) {
+          float x = res.image.data[3 * p + size_t(ch)];
+          sum += x, worst = std::max(worst, std::abs(x - 0.8)), ++hits;
+        }
+    ASSERT_GT(hits, 300u);
+    double mean = sum / double(hits);
+    std::printf("[ progressive ] K=%u: mean %.6f (want 0.8), max |error| %.2e\n", c.k, mean, worst);
+    EXPECT_NEAR(mean, 0.8, 0.8 * c.mean_tol) << "K = " << c.k;
+    EXPECT_LT(worst, 0.8 * c.max_tol) << "K = " << c.k;
+    EXPECT_LT(worst, previous_worst) << "K = " << c.k;
+    previous_worst = worst;
+    if (c.k == v.n) {
+      o.sample_count = 0;
+      EXPECT_EQ(r.render(v, o).image.data, res.image.data);
+    }
+  }
+  o.sample_count = v.n + 1;
+  EXPECT_THROW(r.render(v, o), std::invalid_argument);
+  EXPECT_THROW(find_variant("sbn-progressive", v.n + 1), std::invalid_argument);
+}
+
 // A single convex object seen from outside cannot shadow itself: the scene's pipeline
 // traces no visibility ray and fetches no texture, and renders what the full pipeline
 // renders, bit for bit.
@@ -262,7 +308,9 @@ TEST_F(Render, DemoSceneUsesOcclusionAndTextures) {
 // cut-off to the headers: both must follow the table writer's rules.
 TEST(Variants, FollowTheTableWritersNameRuleAndCutOff) {
   for (const TableVariant& v : table_variants()) {
-    const std::string table = sbn::table_name(v.set, v.n), name = v.name, header = v.header, file = "/" + table + ".h";
+    // The set "sbn-progressive" is the baker's progressive tables, sbn_progressive_NNNN.
+    const std::string stem = v.progressive ? "sbn_progressive" : v.set;
+    const std::string table = sbn::table_name(stem, v.n), name = v.name, header = v.header, file = "/" + table + ".h";
     const bool forced = name == table + "_buffer";
     EXPECT_TRUE(name == table || forced) << name;
     EXPECT_TRUE(header.size() > file.size() && header.compare(header.size() - file.size(), file.size(), file) == 0)
