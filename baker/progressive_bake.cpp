@@ -38,8 +38,13 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
   std::vector<double> sorted = ratios;
   std::sort(sorted.begin(), sorted.end());
   nlohmann::json checkpoints = nlohmann::json::array();
+  // Checkpoints: every power of two, and half-way between two (3 x 2^m: the middle of a
+  // level, where the prefix holds half of the level's new points), and N.
   std::vector<uint32_t> ks;
-  for (uint32_t k = from; k < n; k *= 2) ks.push_back(k);
+  for (uint32_t k = from; k < n; k *= 2) {
+    ks.push_back(k);
+    if (k + k / 2 < n && k >= 16) ks.push_back(k + k / 2);
+  }
   ks.push_back(n);
   bool all_free = true;
   for (uint32_t k : ks) {

@@ -26,7 +26,9 @@ ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
                                  const std::map<uint32_t, double>& standalone);
 
 // The prefix report for an ordered set: worst and median ratio of E_k to 0.8936 k^-3/4 over
-// k = 16..N, and per power of two k (and N) the energy, both ratios and the structure verdict.
+// k = 16..N, and at checkpoints (every power of two, 1.5 x each, and N) the energy, the ratio to
+// the optimum and to the standalone table of that size (where one is given), and the structure
+// verdict.
 nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, double>& standalone);
 
 }  // namespace sbn
