@@ -111,8 +111,8 @@ class ProtoSim {
         vel_(device, 16ull * n_),
         acc_(device, 16ull * n_),
         steps_(device, 4ull * (kBatch + 1)),
-        move_(device, proto_move_spv, sizeof(proto_move_spv), 4, sizeof(Push), {move_local_}),
-        accel_(device, v.spv.code, v.spv.bytes, 4, sizeof(Push), {accel_local_, uint32_t(law), targets_}),
+        move_(device, proto_move_spv, sizeof(proto_move_spv), 4, sizeof(Push), {{0, move_local_}}),
+        accel_(device, v.spv.code, v.spv.bytes, 4, sizeof(Push), {{0, accel_local_}, {1, uint32_t(law)}, {2, targets_}}),
         cmd_(device),
         ts_(device, 2) {
     SimParams p;

@@ -23,6 +23,11 @@ sbn_embed_shader(move.comp sbn_move_spv)
 sbn_embed_shader(accel.comp sbn_accel_spv)
 
 add_custom_target(sbn_shader_headers DEPENDS ${SBN_SHADER_HEADERS})
+
+# The host-shader contracts (sim_interface.h, render/render_interface.h), which GLSL and C++
+# both include; C++ names them "shaders/...".
+add_library(sbn_shader_interface INTERFACE)
+target_include_directories(sbn_shader_interface INTERFACE ${PROJECT_SOURCE_DIR})
 add_library(sbn_shaders INTERFACE)
 add_dependencies(sbn_shaders sbn_shader_headers)
 target_include_directories(sbn_shaders INTERFACE ${SBN_SHADER_OUT})

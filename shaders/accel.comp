@@ -4,21 +4,17 @@
 #extension GL_GOOGLE_include_directive : require
 #include "sim_common.glsl"
 
-// 0 inverse square, 1 cosine (hemisphere), 2 cosine (all), 3 chord (the gradient of eq. 4)
-layout(constant_id = 1) const uint LAW = 0u;
-layout(constant_id = 2) const uint TARGETS = 4u;  // particles per invocation: they share each x_j load
-// 0: 32-term blocks, Kahan outer sum (the default); 1: one running sum over j; 2: blocks,
-// plain outer sum. 1 and 2 exist only to measure what 0 buys (docs/numerics.md).
-layout(constant_id = 3) const uint SUMMATION = 0u;
+// LAW_*: inverse square, cosine (hemisphere), cosine (all), chord (the gradient of eq. 4)
+layout(constant_id = SPEC_LAW) const uint LAW = LAW_INVERSE_SQUARE;
+layout(constant_id = SPEC_TARGETS) const uint TARGETS = 4u;  // particles per invocation: they share each x_j load
+// SUMMATION_BLOCKED_KAHAN: BLOCK-term blocks, Kahan outer sum (the default); SUMMATION_PLAIN:
+// one running sum over j; SUMMATION_BLOCKED: blocks, plain outer sum. The last two exist only
+// to measure what the first buys (docs/numerics.md).
+layout(constant_id = SPEC_SUMMATION) const uint SUMMATION = SUMMATION_BLOCKED_KAHAN;
 // 1: round off the kink of the inverse-square potential at the antipode over pc.antipode
 // (set only for N < 16, where the optima hold antipodal pairs; docs/numerics.md).
-layout(constant_id = 4) const uint ROUND_ANTIPODE = 0u;
-const uint MAX_TARGETS = 16u;
-const uint BLOCK = 32u;  // j terms summed per partial sum, before the compensated outer sum
-// Pairs with |c|^2 <= this (closer than 1e-12 rad to each other or to the antipode) have no
-// usable axis and contribute nothing, like c = 0 (kMinSin2 in params.h). Above it every
-// weight stays finite: 1/(theta^2 s) <= 1e36, and a term is at most 1e24.
-const float MIN_S2 = 1e-24;
+layout(constant_id = SPEC_ROUND_ANTIPODE) const uint ROUND_ANTIPODE = 0u;
+// MAX_TARGETS, BLOCK and MIN_S2: sim_interface.h.
 
 // theta = atan2(s, c) for s >= 0, without the device's atan2 (lavapipe's is off by up to
 // ~350 ULP): reduce to [0, 1] and use the degree-17 odd polynomial of Abramowitz & Stegun
@@ -39,16 +35,16 @@ float angle_between(float s, float c) {
 float weight_over_sin(float s2, float cosv, float chord2) {
   float s = sqrt(s2);
   float w_over_s;
-  if (LAW == 0u) {
+  if (LAW == LAW_INVERSE_SQUARE) {
     float theta = angle_between(s, cosv);
     // Near the antipode the axis flips while 1/theta^2 stays 1/pi^2: the potential has a
     // kink there. Dividing by max(s, -cos * radius) instead of s scales the weight by
     // s / radius within the radius of the antipode, and changes nothing elsewhere.
     float s_far = ROUND_ANTIPODE != 0u ? max(s, -cosv * pc.antipode) : s;
     w_over_s = 1.0 / (theta * theta * s_far);
-  } else if (LAW == 1u) {
+  } else if (LAW == LAW_COSINE) {
     w_over_s = max(cosv, 0.0) / s;
-  } else if (LAW == 3u) {
+  } else if (LAW == LAW_CHORD) {
     // eq. 4's pair term |x_i - x_j| pushes x_i along (x_i - x_j) / |x_i - x_j|, whose axis is
     // c / |x_j - x_i|. The chord comes from the exact difference, not from 2 - 2 cos.
     w_over_s = inversesqrt(chord2);
@@ -72,12 +68,12 @@ void main() {
     comp[t] = vec3(0.0);
   }
 
-  // SUMMATION 1: one block spanning all j, so part[] is the plain running sum.
-  uint stride = SUMMATION == 1u ? pc.n : BLOCK;
+  // SUMMATION_PLAIN: one block spanning all j, so part[] is the plain running sum.
+  uint stride = SUMMATION == SUMMATION_PLAIN ? pc.n : BLOCK;
   for (uint j0 = 0u; j0 < pc.n; j0 += stride) {
     vec3 part[MAX_TARGETS];
     for (uint t = 0u; t < TARGETS; ++t) part[t] = vec3(0.0);
-    uint j1 = SUMMATION == 1u ? pc.n : min(j0 + BLOCK, pc.n);
+    uint j1 = SUMMATION == SUMMATION_PLAIN ? pc.n : min(j0 + BLOCK, pc.n);
     for (uint j = j0; j < j1; ++j) {
       vec3 xj = pos[j].xyz;
       for (uint t = 0u; t < TARGETS; ++t) {
@@ -85,12 +81,12 @@ void main() {
         // so the cross product keeps full relative precision where it is smallest.
         vec3 dv = xj - xi[t];
         vec3 c = cross(dv, xi[t]);
-        part[t] += c * weight_over_sin(dot(c, c), dot(xi[t], xj), LAW == 3u ? dot(dv, dv) : 1.0);
+        part[t] += c * weight_over_sin(dot(c, c), dot(xi[t], xj), LAW == LAW_CHORD ? dot(dv, dv) : 1.0);
       }
     }
     // Kahan: the outer sum over blocks keeps float32 accuracy at large N.
     for (uint t = 0u; t < TARGETS; ++t) {
-      if (SUMMATION == 0u) {
+      if (SUMMATION == SUMMATION_BLOCKED_KAHAN) {
         precise vec3 y = part[t] - comp[t];
         precise vec3 s = total[t] + y;
         comp[t] = (s - total[t]) - y;

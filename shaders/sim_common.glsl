@@ -1,34 +1,20 @@
-// Shared by move.comp and accel.comp: buffers, push constants and the rotation.
-// Kept in step with src/simulation/gpu_simulation.cpp (layout) and cpu_twin.cpp (math).
+// Shared by move.comp and accel.comp: buffers, push constants and the rotation. The
+// layout (push block, bindings, ids, modes) is sim_interface.h, which the host includes
+// too; the math is kept in step with src/simulation/cpu_twin.cpp.
 #ifndef SBN_SIM_COMMON_GLSL
 #define SBN_SIM_COMMON_GLSL
 
-layout(local_size_x_id = 0) in;
+#include "sim_interface.h"
 
-// xyz used; w padding keeps 16-byte aligned loads.
-layout(std430, binding = 0) buffer Positions { vec4 pos[]; };
-layout(std430, binding = 1) buffer Velocities { vec4 vel[]; };
-layout(std430, binding = 2) buffer Accelerations { vec4 acc[]; };
+layout(local_size_x_id = SPEC_LOCAL_SIZE) in;
+
+layout(std430, binding = BINDING_POSITIONS) buffer Positions { vec4 pos[]; };
+layout(std430, binding = BINDING_VELOCITIES) buffer Velocities { vec4 vel[]; };
+layout(std430, binding = BINDING_ACCELERATIONS) buffer Accelerations { vec4 acc[]; };
 // steps[k]: float bits of the largest displacement of iteration k-1 of this batch
 // (steps[0] is carried over from the previous batch). atomicMax on the bits of
 // non-negative floats orders them like the floats.
-layout(std430, binding = 3) buffer Steps { uint steps[]; };
-
-layout(push_constant) uniform Push {
-  uint n;
-  uint slot;        // this iteration writes steps[slot] and reads steps[slot - 1]
-  uint mode;        // 0: iteration, 1: initial acceleration only
-  float dt;
-  float max_step;   // D
-  float damping;    // S
-  float qs2;        // qs^2
-  float tolerance;  // stop when the previous iteration moved nothing more than this
-  float accel_cap;  // |a| <= this (1e7 D / dt^2, see acceleration_cap in params.h)
-  float antipode;   // inverse square: far-side weight scaled by min(1, sin / this); 0 = off
-} pc;
-
-const uint MODE_ITERATE = 0u;
-const uint MODE_INITIAL = 1u;
+layout(std430, binding = BINDING_STEPS) buffer Steps { uint steps[]; };
 
 bool converged() {
   return pc.mode == MODE_ITERATE && uintBitsToFloat(steps[pc.slot - 1u]) < pc.tolerance;

@@ -9,50 +9,42 @@
 #extension GL_GOOGLE_include_directive : require
 
 #include "render_table.h"
+// The push block (pc), the ids, bindings and flag bits; renderer.cpp includes it too.
+#include "render_interface.h"
 
-layout(local_size_x = 64) in;  // an 8 x 8 pixel tile per workgroup
+layout(local_size_x = TILE * TILE) in;  // a TILE x TILE pixel tile per workgroup
 
 // Specialization constants, chosen from the scene (src/render/features.h).
 // Visibility rays from a surface seen from its back are always traced; from the front they
 // can be left out only when the scene is convex (nothing lies in front of any triangle).
-layout(constant_id = 0) const bool FRONT_OCCLUSION = true;  // trace visibility rays from front faces
-layout(constant_id = 1) const bool TEXTURES = true;   // fetch base colour textures
-layout(constant_id = 2) const bool ROTATE = false;    // seeded random rotation of the set (per pixel or global)
-layout(constant_id = 3) const uint STACK_SIZE = 64;   // BVH traversal stack (BVH depth + 1)
-layout(constant_id = 4) const bool WEIGHTED = false;  // directions and weights from binding 9, not the table
+layout(constant_id = SPEC_FRONT_OCCLUSION) const bool FRONT_OCCLUSION = true;  // trace visibility rays from front faces
+layout(constant_id = SPEC_TEXTURES) const bool TEXTURES = true;   // fetch base colour textures
+layout(constant_id = SPEC_ROTATE) const bool ROTATE = false;    // seeded random rotation of the set (per pixel or global)
+layout(constant_id = SPEC_STACK_SIZE) const uint STACK_SIZE = 64;   // BVH traversal stack (BVH depth + 1)
+layout(constant_id = SPEC_WEIGHTED) const bool WEIGHTED = false;  // directions and weights from the quadrature, not the table
 
-layout(push_constant) uniform Push {
-  vec4 eye;      // camera position; w: ray offset along the geometric normal
-  vec4 forward;  // unit view direction; w: environment intensity scale
-  vec4 right;    // camera right * tan(fov / 2) * aspect
-  vec4 up;       // camera up * tan(fov / 2)
-  uvec4 size;    // image width, height; environment width, height
-  uvec4 range;   // samples [x, y) of this dispatch (table or quadrature); z: rotation seed;
-                 // w: bit 0 = first dispatch, bit 1 = one rotation for the whole image
-} pc;
-
-layout(std430, binding = 0) buffer Pixels { vec4 pixels[]; };        // rgb accumulates; a = 1 on a hit
-layout(std430, binding = 1) readonly buffer Nodes { vec4 nodes[]; };  // 2 per BVH node
-layout(std430, binding = 2) readonly buffer Tris { vec4 tris[]; };    // v0 (w: material), e1, e2
-layout(std430, binding = 3) readonly buffer Attrs { vec4 attrs[]; };  // n0+u0, n1+v0, n2+u1, (v1, u2, v2, 0)
-layout(std430, binding = 4) readonly buffer Materials { vec4 materials[]; };  // colour; (offset, w, h, flags)
-layout(std430, binding = 5) readonly buffer Texels { uint texels[]; };        // RGBA8, sRGB
-layout(std430, binding = 6) readonly buffer Env { vec4 env_texels[]; };       // linear RGB, top row first
+layout(std430, binding = BINDING_PIXELS) buffer Pixels { vec4 pixels[]; };        // rgb accumulates; a = 1 on a hit
+layout(std430, binding = BINDING_NODES) readonly buffer Nodes { vec4 nodes[]; };  // 2 per BVH node
+layout(std430, binding = BINDING_TRIS) readonly buffer Tris { vec4 tris[]; };    // v0 (w: material), e1, e2
+layout(std430, binding = BINDING_ATTRS) readonly buffer Attrs { vec4 attrs[]; };  // n0+u0, n1+v0, n2+u1, (v1, u2, v2, 0)
+layout(std430, binding = BINDING_MATERIALS) readonly buffer Materials { vec4 materials[]; };  // colour; (offset, w, h, TEXTURE_*)
+layout(std430, binding = BINDING_TEXELS) readonly buffer Texels { uint texels[]; };        // RGBA8, sRGB
+layout(std430, binding = BINDING_ENV) readonly buffer Env { vec4 env_texels[]; };       // linear RGB, top row first
 #if RT_IN_BUFFER
-layout(std430, binding = 7) RT_BUFFER_DECL;  // the .bin payload of the table
+layout(std430, binding = BINDING_TABLE) RT_BUFFER_DECL;  // the .bin payload of the table
 #endif
 // Per pixel, accumulated over the dispatches like the pixels: (visibility rays, texture
 // fetches, the most loop iterations one dispatch ran, 0). The host sums the first two in 64
 // bits (one pixel's count is at most N) and checks the third: lavapipe ends every loop of an
 // invocation once all its loops together have run 65535 iterations, silently.
-layout(std430, binding = 8) buffer Counts { uvec4 counts[]; };
-layout(std430, binding = 9) readonly buffer Quadrature { vec4 quad[]; };  // WEIGHTED: (w_k, 0), (W_k rgb, 0)
+layout(std430, binding = BINDING_COUNTS) buffer Counts { uvec4 counts[]; };
+layout(std430, binding = BINDING_QUADRATURE) readonly buffer Quadrature { vec4 quad[]; };  // WEIGHTED: (w_k, 0), (W_k rgb, 0)
 
 #include "render_common.glsl"
 
 const uint kNone = 0xffffffffu;
 
-vec3 env(vec3 d) { return env_lookup(d, pc.size.z, pc.size.w) * pc.forward.w; }
+vec3 env(vec3 d) { return env_lookup(d, pc.env_width, pc.env_height) * pc.env_intensity; }
 
 // Slab test; returns the entry distance or -1 when the box is missed within [0, t_max].
 float box_entry(uint node, vec3 o, vec3 inv, float t_max) {
@@ -180,8 +172,8 @@ vec3 texture_colour(uvec4 tex, vec2 uv) {
   vec3 c = vec3(0.0);
   for (int k = 0; k < 4; ++k) {
     ivec2 q = i0 + ivec2(k & 1, k >> 1);
-    int x = (tex.w & 2u) != 0u ? clamp(q.x, 0, int(w) - 1) : q.x - int(w) * int(floor(float(q.x) / float(w)));
-    int y = (tex.w & 4u) != 0u ? clamp(q.y, 0, int(h) - 1) : q.y - int(h) * int(floor(float(q.y) / float(h)));
+    int x = (tex.w & TEXTURE_CLAMP_S) != 0u ? clamp(q.x, 0, int(w) - 1) : q.x - int(w) * int(floor(float(q.x) / float(w)));
+    int y = (tex.w & TEXTURE_CLAMP_T) != 0u ? clamp(q.y, 0, int(h) - 1) : q.y - int(h) * int(floor(float(q.y) / float(h)));
     x = clamp(x, 0, int(w) - 1);
     y = clamp(y, 0, int(h) - 1);
     vec3 t = srgb_to_linear(unpackUnorm4x8(texels[tex.x + uint(y) * w + uint(x)]).rgb);
@@ -192,17 +184,17 @@ vec3 texture_colour(uvec4 tex, vec2 uv) {
 }
 
 void main() {
-  const uint W = pc.size.x, H = pc.size.y;
-  const uint tiles_x = (W + 7u) / 8u;
+  const uint W = pc.width, H = pc.height;
+  const uint tiles_x = (W + (TILE - 1u)) / TILE;
   const uint l = gl_LocalInvocationID.x;
-  const uvec2 pix = uvec2(gl_WorkGroupID.x % tiles_x, gl_WorkGroupID.x / tiles_x) * 8u + uvec2(l % 8u, l / 8u);
+  const uvec2 pix = uvec2(gl_WorkGroupID.x % tiles_x, gl_WorkGroupID.x / tiles_x) * TILE + uvec2(l % TILE, l / TILE);
   if (pix.x >= W || pix.y >= H) return;
   const uint pixel = pix.y * W + pix.x;
-  const bool first = (pc.range.w & 1u) != 0u;
+  const bool first = (pc.flags & FLAG_FIRST_DISPATCH) != 0u;
 
   vec2 ndc = (vec2(pix) + 0.5) / vec2(W, H) * 2.0 - 1.0;
-  vec3 dir = normalize(pc.forward.xyz + ndc.x * pc.right.xyz - ndc.y * pc.up.xyz);
-  vec3 eye = pc.eye.xyz;
+  vec3 dir = normalize(pc.forward + ndc.x * pc.right.xyz - ndc.y * pc.up.xyz);
+  vec3 eye = pc.eye;
   float t;
   vec2 bc;
   uint iterations = 0u;
@@ -232,17 +224,17 @@ void main() {
     vec3 albedo = materials[2u * material].rgb;
     if (TEXTURES) {
       uvec4 tex = floatBitsToUint(materials[2u * material + 1u]);
-      if ((tex.w & 1u) != 0u) {
+      if ((tex.w & TEXTURE_PRESENT) != 0u) {
         vec2 uv = b0 * vec2(a0.w, a1.w) + bc.x * vec2(a2.w, a3.x) + bc.y * a3.yz;
         albedo *= texture_colour(tex, uv);
         fetches = 1u;
       }
     }
-    vec3 origin = p + ng * pc.eye.w;
+    vec3 origin = p + ng * pc.ray_offset;
     mat3 R = mat3(1.0);
-    if (ROTATE) R = random_rotation((pc.range.w & 2u) != 0u ? 0xffffffffu : pixel, pc.range.z);
+    if (ROTATE) R = random_rotation((pc.flags & FLAG_GLOBAL_ROTATION) != 0u ? 0xffffffffu : pixel, pc.seed);
     vec3 sum = vec3(0.0);
-    for (uint k = pc.range.x; k < pc.range.y; ++k) {
+    for (uint k = pc.sample_begin; k < pc.sample_end; ++k) {
       ++iterations;
       vec3 w = WEIGHTED ? quad[2u * k].xyz : RT_POINT(k);
       if (ROTATE) w = R * w;
@@ -253,7 +245,7 @@ void main() {
         ++visibility_rays;
         if (occluded(origin, w, iterations)) continue;
       }
-      sum += (WEIGHTED ? quad[2u * k + 1u].rgb * pc.forward.w : env(w)) * c;
+      sum += (WEIGHTED ? quad[2u * k + 1u].rgb * pc.env_intensity : env(w)) * c;
     }
     // albedo / pi * (4 pi / N) = albedo * 4 / N; the quadrature's weights hold the solid angle.
     L = WEIGHTED ? albedo * (1.0 / kPi) * sum : albedo * (4.0 / float(RT_N)) * sum;

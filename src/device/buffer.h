@@ -5,25 +5,25 @@
 #include <cstddef>
 
 #include "device/device.h"
+#include "device/unique_handle.h"
 
 namespace sbn {
 
 class Buffer {
  public:
   Buffer(const Device& device, VkDeviceSize size);
-  ~Buffer();
   Buffer(const Buffer&) = delete;
   Buffer& operator=(const Buffer&) = delete;
 
-  VkBuffer handle() const { return buffer_; }
+  VkBuffer handle() const { return buffer_.get(); }
   VkDeviceSize size() const { return size_; }
   void* data() const { return mapped_; }
   template <class T> T* as() const { return static_cast<T*>(mapped_); }
 
  private:
-  const Device& device_;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  // Declared before the buffer, so the buffer is destroyed first.
+  UniqueHandle<VkDeviceMemory> memory_;
+  UniqueHandle<VkBuffer> buffer_;
   VkDeviceSize size_;
   void* mapped_ = nullptr;
 };

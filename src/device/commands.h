@@ -6,13 +6,13 @@
 
 #include "device/compute_pipeline.h"
 #include "device/device.h"
+#include "device/unique_handle.h"
 
 namespace sbn {
 
 class Commands {
  public:
   explicit Commands(const Device& device);
-  ~Commands();
   Commands(const Commands&) = delete;
   Commands& operator=(const Commands&) = delete;
 
@@ -23,12 +23,11 @@ class Commands {
   // Fills `bytes` bytes from `offset` with the 32-bit word `value`.
   void fill(const Buffer& buffer, VkDeviceSize offset, VkDeviceSize bytes, uint32_t value);
   void submit_and_wait();
-  VkCommandBuffer handle() const { return cmd_; }
 
  private:
   const Device& device_;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
+  UniqueHandle<VkCommandBuffer> cmd_;
+  UniqueHandle<VkFence> fence_;
 };
 
 }  // namespace sbn

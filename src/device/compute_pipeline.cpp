@@ -1,6 +1,7 @@
 #include "device/compute_pipeline.h"
 
 #include <stdexcept>
+#include <string>
 
 #include "device/vk_check.h"
 
@@ -8,13 +9,26 @@ namespace sbn {
 
 ComputePipeline::ComputePipeline(const Device& device, const uint32_t* spirv, size_t spirv_bytes,
                                  uint32_t buffer_count, uint32_t push_constant_bytes,
-                                 const std::vector<uint32_t>& specialization)
-    : device_(device), buffer_count_(buffer_count), push_bytes_(push_constant_bytes) {
+                                 const std::vector<SpecConstant>& specialization)
+    : device_(device),
+      buffer_count_(buffer_count),
+      push_bytes_(push_constant_bytes),
+      set_layout_(device_owned(device.handle(), vkDestroyDescriptorSetLayout)),
+      layout_(device_owned(device.handle(), vkDestroyPipelineLayout)),
+      pipeline_(device_owned(device.handle(), vkDestroyPipeline)),
+      pool_(device_owned(device.handle(), vkDestroyDescriptorPool)) {
+  for (size_t i = 0; i < specialization.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (specialization[i].id == specialization[j].id)
+        throw std::logic_error("ComputePipeline: specialization constant id " + std::to_string(specialization[i].id) +
+                               " given twice");
   VkDevice dev = device.handle();
+  // Needed only to create the pipeline.
+  auto module = device_owned(dev, vkDestroyShaderModule);
   VkShaderModuleCreateInfo minfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   minfo.codeSize = spirv_bytes;
   minfo.pCode = spirv;
-  VK_CHECK(vkCreateShaderModule(dev, &minfo, nullptr, &module_));
+  VK_CHECK(vkCreateShaderModule(dev, &minfo, nullptr, module.out()));
 
   std::vector<VkDescriptorSetLayoutBinding> bindings(buffer_count);
   for (uint32_t i = 0; i < buffer_count; ++i)
@@ -22,49 +36,45 @@ ComputePipeline::ComputePipeline(const Device& device, const uint32_t* spirv, si
   VkDescriptorSetLayoutCreateInfo linfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   linfo.bindingCount = buffer_count;
   linfo.pBindings = bindings.data();
-  VK_CHECK(vkCreateDescriptorSetLayout(dev, &linfo, nullptr, &set_layout_));
+  VK_CHECK(vkCreateDescriptorSetLayout(dev, &linfo, nullptr, set_layout_.out()));
 
   VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, push_constant_bytes};
+  VkDescriptorSetLayout set_layout = set_layout_.get();
   VkPipelineLayoutCreateInfo plinfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   plinfo.setLayoutCount = 1;
-  plinfo.pSetLayouts = &set_layout_;
+  plinfo.pSetLayouts = &set_layout;
   plinfo.pushConstantRangeCount = push_constant_bytes ? 1 : 0;
   plinfo.pPushConstantRanges = &range;
-  VK_CHECK(vkCreatePipelineLayout(dev, &plinfo, nullptr, &layout_));
+  VK_CHECK(vkCreatePipelineLayout(dev, &plinfo, nullptr, layout_.out()));
 
+  // Each constant's value sits at offset 4 * index in the data block.
   std::vector<VkSpecializationMapEntry> entries(specialization.size());
-  for (uint32_t i = 0; i < specialization.size(); ++i) entries[i] = {i, i * 4u, 4};
-  VkSpecializationInfo spec{uint32_t(entries.size()), entries.data(), specialization.size() * 4,
-                            specialization.data()};
+  std::vector<uint32_t> values(specialization.size());
+  for (uint32_t i = 0; i < specialization.size(); ++i) {
+    entries[i] = {specialization[i].id, i * 4u, 4};
+    values[i] = specialization[i].value;
+  }
+  VkSpecializationInfo spec{uint32_t(entries.size()), entries.data(), values.size() * 4, values.data()};
   VkComputePipelineCreateInfo cinfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   cinfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
   cinfo.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
-  cinfo.stage.module = module_;
+  cinfo.stage.module = module.get();
   cinfo.stage.pName = "main";
   cinfo.stage.pSpecializationInfo = specialization.empty() ? nullptr : &spec;
-  cinfo.layout = layout_;
-  VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cinfo, nullptr, &pipeline_));
+  cinfo.layout = layout_.get();
+  VK_CHECK(vkCreateComputePipelines(dev, VK_NULL_HANDLE, 1, &cinfo, nullptr, pipeline_.out()));
 
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffer_count};
   VkDescriptorPoolCreateInfo poolinfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   poolinfo.maxSets = 1;
   poolinfo.poolSizeCount = 1;
   poolinfo.pPoolSizes = &size;
-  VK_CHECK(vkCreateDescriptorPool(dev, &poolinfo, nullptr, &pool_));
+  VK_CHECK(vkCreateDescriptorPool(dev, &poolinfo, nullptr, pool_.out()));
   VkDescriptorSetAllocateInfo ainfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  ainfo.descriptorPool = pool_;
+  ainfo.descriptorPool = pool_.get();
   ainfo.descriptorSetCount = 1;
-  ainfo.pSetLayouts = &set_layout_;
+  ainfo.pSetLayouts = &set_layout;
   VK_CHECK(vkAllocateDescriptorSets(dev, &ainfo, &set_));
-}
-
-ComputePipeline::~ComputePipeline() {
-  VkDevice dev = device_.handle();
-  if (pool_) vkDestroyDescriptorPool(dev, pool_, nullptr);
-  if (pipeline_) vkDestroyPipeline(dev, pipeline_, nullptr);
-  if (layout_) vkDestroyPipelineLayout(dev, layout_, nullptr);
-  if (set_layout_) vkDestroyDescriptorSetLayout(dev, set_layout_, nullptr);
-  if (module_) vkDestroyShaderModule(dev, module_, nullptr);
 }
 
 void ComputePipeline::bind(std::initializer_list<const Buffer*> buffers) {

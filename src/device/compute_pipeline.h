@@ -1,42 +1,53 @@
 #pragma once
 // A compute pipeline with an explicit layout: storage buffers at bindings 0..n-1 of set 0,
-// one push-constant block, and uint32 specialization constants with ids 0..k-1.
+// one push-constant block, and uint32 specialization constants given by id. Owns the set
+// layout, the pipeline layout, the pipeline and the descriptor pool with its one set.
 #include <vulkan/vulkan.h>
 
+#include <compare>
 #include <cstdint>
 #include <initializer_list>
 #include <vector>
 
 #include "device/buffer.h"
 #include "device/device.h"
+#include "device/unique_handle.h"
 
 namespace sbn {
 
+// One specialization constant: layout(constant_id = id) in the shader (the ids are in the
+// shader's interface header, shaders/*_interface.h).
+struct SpecConstant {
+  uint32_t id;
+  uint32_t value;
+  auto operator<=>(const SpecConstant&) const = default;
+};
+
 class ComputePipeline {
  public:
+  // Throws std::logic_error when two constants share an id.
   ComputePipeline(const Device& device, const uint32_t* spirv, size_t spirv_bytes, uint32_t buffer_count,
-                  uint32_t push_constant_bytes, const std::vector<uint32_t>& specialization);
-  ~ComputePipeline();
+                  uint32_t push_constant_bytes, const std::vector<SpecConstant>& specialization);
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
 
   // Points binding i at buffers[i] (whole range).
   void bind(std::initializer_list<const Buffer*> buffers);
 
-  VkPipeline handle() const { return pipeline_; }
-  VkPipelineLayout layout() const { return layout_; }
+  VkPipeline handle() const { return pipeline_.get(); }
+  VkPipelineLayout layout() const { return layout_.get(); }
   VkDescriptorSet descriptor_set() const { return set_; }
   uint32_t push_constant_bytes() const { return push_bytes_; }
 
  private:
   const Device& device_;
   uint32_t buffer_count_, push_bytes_;
-  VkShaderModule module_ = VK_NULL_HANDLE;
-  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkPipeline pipeline_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
-  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  // Destroyed in reverse order: the pool (and with it the set) first.
+  UniqueHandle<VkDescriptorSetLayout> set_layout_;
+  UniqueHandle<VkPipelineLayout> layout_;
+  UniqueHandle<VkPipeline> pipeline_;
+  UniqueHandle<VkDescriptorPool> pool_;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;  // freed with pool_
 };
 
 }  // namespace sbn

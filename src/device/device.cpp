@@ -25,6 +25,12 @@ DeviceInfo info_of(VkPhysicalDevice d, uint32_t index) {
   return {index, props.properties.deviceName, props.properties.deviceType, driver.driverID};
 }
 
+std::vector<DeviceInfo> infos_of(const std::vector<VkPhysicalDevice>& devices) {
+  std::vector<DeviceInfo> out;
+  for (uint32_t i = 0; i < devices.size(); ++i) out.push_back(info_of(devices[i], i));
+  return out;
+}
+
 const char* type_name(VkPhysicalDeviceType t) {
   switch (t) {
     case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
@@ -45,12 +51,7 @@ const char* kNoDevice =
 
 }  // namespace
 
-std::vector<DeviceInfo> list_devices(const Instance& instance) {
-  std::vector<DeviceInfo> out;
-  auto devices = physical_devices(instance);
-  for (uint32_t i = 0; i < devices.size(); ++i) out.push_back(info_of(devices[i], i));
-  return out;
-}
+std::vector<DeviceInfo> list_devices(const Instance& instance) { return infos_of(physical_devices(instance)); }
 
 std::string describe_devices(const Instance& instance) {
   std::string s;
@@ -60,11 +61,11 @@ std::string describe_devices(const Instance& instance) {
   return s;
 }
 
-Device::Device(const Instance& instance, const std::string& selector) : instance_(instance) {
+Device::Device(const Instance& instance, const std::string& selector)
+    : device_([](VkDevice d) { vkDestroyDevice(d, nullptr); }) {
   auto devices = physical_devices(instance);
   if (devices.empty()) throw NoDeviceError(kNoDevice);
-  std::vector<DeviceInfo> infos;
-  for (uint32_t i = 0; i < devices.size(); ++i) infos.push_back(info_of(devices[i], i));
+  const std::vector<DeviceInfo> infos = infos_of(devices);
 
   int chosen = -1;
   if (selector.empty()) {
@@ -85,44 +86,41 @@ Device::Device(const Instance& instance, const std::string& selector) : instance
       if (lower(d.name).find(lower(selector)) != std::string::npos) { chosen = int(d.index); break; }
     if (chosen < 0) throw NoDeviceError("no Vulkan device matches '" + selector + "' (see --list-devices)");
   }
-  physical_ = devices[chosen];
+  const VkPhysicalDevice physical = devices[chosen];
   name_ = infos[chosen].name;
   driver_ = infos[chosen].driver;
-  vkGetPhysicalDeviceProperties(physical_, &props_);
-  vkGetPhysicalDeviceMemoryProperties(physical_, &memory_);
+  vkGetPhysicalDeviceProperties(physical, &props_);
+  vkGetPhysicalDeviceMemoryProperties(physical, &memory_);
 
   uint32_t qcount = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &qcount, nullptr);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical, &qcount, nullptr);
   std::vector<VkQueueFamilyProperties> families(qcount);
-  vkGetPhysicalDeviceQueueFamilyProperties(physical_, &qcount, families.data());
+  vkGetPhysicalDeviceQueueFamilyProperties(physical, &qcount, families.data());
+  uint32_t family = 0;
   bool found = false;
   for (uint32_t i = 0; i < qcount && !found; ++i)
     if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) && families[i].timestampValidBits > 0) {
-      family_ = i;
+      family = i;
       found = true;
     }
   if (!found) throw NoDeviceError("device '" + name_ + "' has no compute queue with timestamps");
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo qinfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-  qinfo.queueFamilyIndex = family_;
+  qinfo.queueFamilyIndex = family;
   qinfo.queueCount = 1;
   qinfo.pQueuePriorities = &priority;
   VkDeviceCreateInfo dinfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   dinfo.queueCreateInfoCount = 1;
   dinfo.pQueueCreateInfos = &qinfo;
-  VK_CHECK(vkCreateDevice(physical_, &dinfo, nullptr, &device_));
-  vkGetDeviceQueue(device_, family_, 0, &queue_);
+  VK_CHECK(vkCreateDevice(physical, &dinfo, nullptr, device_.out()));
+  vkGetDeviceQueue(device_.get(), family, 0, &queue_);
 
+  pool_ = device_owned(device_.get(), vkDestroyCommandPool);
   VkCommandPoolCreateInfo pinfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pinfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  pinfo.queueFamilyIndex = family_;
-  VK_CHECK(vkCreateCommandPool(device_, &pinfo, nullptr, &pool_));
-}
-
-Device::~Device() {
-  if (pool_) vkDestroyCommandPool(device_, pool_, nullptr);
-  if (device_) vkDestroyDevice(device_, nullptr);
+  pinfo.queueFamilyIndex = family;
+  VK_CHECK(vkCreateCommandPool(device_.get(), &pinfo, nullptr, pool_.out()));
 }
 
 uint32_t Device::mappable_memory_type(uint32_t allowed) const {

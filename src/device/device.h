@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "device/instance.h"
+#include "device/unique_handle.h"
 
 namespace sbn {
 
@@ -26,29 +27,22 @@ class Device {
   // a number picks that index; any other text picks the first device whose name contains it
   // (case-insensitive). Throws NoDeviceError when nothing matches.
   Device(const Instance& instance, const std::string& selector = "");
-  ~Device();
   Device(const Device&) = delete;
   Device& operator=(const Device&) = delete;
 
-  VkDevice handle() const { return device_; }
-  VkPhysicalDevice physical() const { return physical_; }
+  VkDevice handle() const { return device_.get(); }
   VkQueue queue() const { return queue_; }
-  uint32_t queue_family() const { return family_; }
-  VkCommandPool command_pool() const { return pool_; }
+  VkCommandPool command_pool() const { return pool_.get(); }
   const VkPhysicalDeviceProperties& properties() const { return props_; }
   const std::string& name() const { return name_; }
   bool is_lavapipe() const { return driver_ == VK_DRIVER_ID_MESA_LLVMPIPE; }
   // Memory type for buffers the host maps: device-local if possible, always host-visible+coherent.
   uint32_t mappable_memory_type(uint32_t allowed_types) const;
-  const Instance& instance() const { return instance_; }
 
  private:
-  const Instance& instance_;
-  VkPhysicalDevice physical_ = VK_NULL_HANDLE;
-  VkDevice device_ = VK_NULL_HANDLE;
+  UniqueHandle<VkDevice> device_;
+  UniqueHandle<VkCommandPool> pool_;  // destroyed before the device
   VkQueue queue_ = VK_NULL_HANDLE;
-  VkCommandPool pool_ = VK_NULL_HANDLE;
-  uint32_t family_ = 0;
   VkPhysicalDeviceProperties props_{};
   VkPhysicalDeviceMemoryProperties memory_{};
   VkDriverId driver_{};

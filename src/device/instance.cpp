@@ -27,7 +27,7 @@ bool layer_present(const char* name) {
 }
 }  // namespace
 
-Instance::Instance(bool validation) {
+Instance::Instance(bool validation) : instance_([](VkInstance i) { vkDestroyInstance(i, nullptr); }) {
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "sbn";
   app.apiVersion = VK_API_VERSION_1_2;
@@ -59,7 +59,7 @@ Instance::Instance(bool validation) {
   // Chained so that instance creation and destruction are validated too.
   if (validation) info.pNext = &messenger_info;
 
-  VkResult r = vkCreateInstance(&info, nullptr, &instance_);
+  VkResult r = vkCreateInstance(&info, nullptr, instance_.out());
   // An unparsable driver manifest (JSON) named by VK_DRIVER_FILES comes back as
   // VK_ERROR_OUT_OF_HOST_MEMORY from loader 1.3.239 (Debian 12) and as
   // VK_ERROR_INCOMPATIBLE_DRIVER from 1.4.309 (Debian 13): name the variable the user set.
@@ -89,19 +89,15 @@ Instance::Instance(bool validation) {
   }
 
   if (validation) {
+    VkInstance inst = instance_.get();
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-    VK_CHECK(create(instance_, &messenger_info, nullptr, &messenger_));
-  }
-}
-
-Instance::~Instance() {
-  if (messenger_) {
+        vkGetInstanceProcAddr(inst, "vkCreateDebugUtilsMessengerEXT"));
     auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    destroy(instance_, messenger_, nullptr);
+        vkGetInstanceProcAddr(inst, "vkDestroyDebugUtilsMessengerEXT"));
+    messenger_ = UniqueHandle<VkDebugUtilsMessengerEXT>(
+        [inst, destroy](VkDebugUtilsMessengerEXT m) { destroy(inst, m, nullptr); });
+    VK_CHECK(create(inst, &messenger_info, nullptr, messenger_.out()));
   }
-  if (instance_) vkDestroyInstance(instance_, nullptr);
 }
 
 VkBool32 Instance::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,

@@ -4,6 +4,8 @@
 
 #include <atomic>
 
+#include "device/unique_handle.h"
+
 namespace sbn {
 
 class Instance {
@@ -11,12 +13,10 @@ class Instance {
   // validation: enable VK_LAYER_KHRONOS_validation; throws if the layer is missing.
   // Throws NoDeviceError if no Vulkan driver is installed.
   explicit Instance(bool validation);
-  ~Instance();
   Instance(const Instance&) = delete;
   Instance& operator=(const Instance&) = delete;
 
-  VkInstance handle() const { return instance_; }
-  bool validation() const { return messenger_ != VK_NULL_HANDLE; }
+  VkInstance handle() const { return instance_.get(); }
   // Validation messages of severity ERROR seen so far (each is also printed to stderr).
   int validation_errors() const { return errors_.load(); }
   // ERROR messages seen by every instance of this process, including destroyed ones.
@@ -27,9 +27,10 @@ class Instance {
                                                    VkDebugUtilsMessageTypeFlagsEXT types,
                                                    const VkDebugUtilsMessengerCallbackDataEXT* data,
                                                    void* self);
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  // Declared first, so it outlives the instance: destroying the instance is validated too.
   std::atomic<int> errors_{0};
+  UniqueHandle<VkInstance> instance_;
+  UniqueHandle<VkDebugUtilsMessengerEXT> messenger_;  // destroyed before the instance
 };
 
 }  // namespace sbn

@@ -2,16 +2,14 @@
 // A pool of timestamp queries, read back in seconds.
 #include <vulkan/vulkan.h>
 
-#include <vector>
-
 #include "device/device.h"
+#include "device/unique_handle.h"
 
 namespace sbn {
 
 class Timestamps {
  public:
   Timestamps(const Device& device, uint32_t count);
-  ~Timestamps();
   Timestamps(const Timestamps&) = delete;
   Timestamps& operator=(const Timestamps&) = delete;
 
@@ -22,7 +20,7 @@ class Timestamps {
 
  private:
   const Device& device_;
-  VkQueryPool pool_ = VK_NULL_HANDLE;
+  UniqueHandle<VkQueryPool> pool_;
   uint32_t count_;
   double period_ns_;
 };

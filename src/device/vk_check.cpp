@@ -1,6 +1,19 @@
 #include "device/vk_check.h"
 
+#include <atomic>
+
 namespace sbn {
+
+namespace {
+std::atomic<VulkanFaultHook> g_fault_hook{nullptr};
+}
+
+void set_vulkan_fault_hook(VulkanFaultHook hook) { g_fault_hook.store(hook); }
+
+VkResult vulkan_fault_at(const char* call) {
+  VulkanFaultHook hook = g_fault_hook.load();
+  return hook ? hook(call) : VK_SUCCESS;
+}
 
 const char* vk_result_name(VkResult result) {
   switch (result) {

@@ -160,7 +160,7 @@ add_custom_target(sbn_render_shaders DEPENDS ${_spv_headers})
 # ---- the Vulkan part and the tools ----
 add_library(sbn_render STATIC render/renderer.cpp render/variant_lookup.cpp ${SBN_RENDER_GEN}/variants.cpp)
 add_dependencies(sbn_render sbn_render_shaders)
-target_link_libraries(sbn_render PUBLIC sbn_render_core sbn_device)
+target_link_libraries(sbn_render PUBLIC sbn_render_core sbn_device PRIVATE sbn_shader_interface)
 
 add_executable(sbn-render cli/sbn_render.cpp)
 target_link_libraries(sbn-render PRIVATE sbn_render sbn_cli)

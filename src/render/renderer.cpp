@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <glm/geometric.hpp>
 #include <stdexcept>
@@ -10,23 +11,26 @@
 #include "device/commands.h"
 #include "device/compute_pipeline.h"
 #include "device/timestamps.h"
+#include "shaders/render/render_interface.h"
 
 namespace sbn::render {
 
 namespace {
 
-constexpr uint32_t kBindings = 10;
-constexpr uint32_t kTile = 8;  // 8 x 8 pixels per workgroup (local_size_x = 64)
+namespace ri = render_interface;
+using Push = ri::RenderPush;
+// The host's view of the push block must be render.comp's (vec3 + float share 16 bytes).
+static_assert(sizeof(Push) == 96);
+static_assert(offsetof(Push, eye) == 0 && offsetof(Push, ray_offset) == 12 && offsetof(Push, forward) == 16 &&
+              offsetof(Push, env_intensity) == 28 && offsetof(Push, right) == 32 && offsetof(Push, up) == 48);
+static_assert(offsetof(Push, width) == 64 && offsetof(Push, height) == 68 && offsetof(Push, env_width) == 72 &&
+              offsetof(Push, env_height) == 76 && offsetof(Push, sample_begin) == 80 &&
+              offsetof(Push, sample_end) == 84 && offsetof(Push, seed) == 88 && offsetof(Push, flags) == 92);
+
 constexpr uint32_t kMaxChunk = 64;  // directions per dispatch by default
 // Loop iterations one invocation may run in one dispatch. lavapipe's limit, 65535, counts
 // a SIMD group's iterations (the union of its lanes'), so stay well below it.
 constexpr uint32_t kMaxIterations = 16384;
-
-struct Push {
-  float eye[4], forward[4], right[4], up[4];
-  uint32_t size[4], range[4];
-};
-static_assert(sizeof(Push) == 96);
 
 float as_float(uint32_t u) {
   float f;
@@ -92,7 +96,8 @@ Renderer::Renderer(const Device& device, const Scene& scene, const Image& enviro
       const Texture& t = scene_.textures[size_t(m.texture)];
       if (t.width && t.height && t.rgba8.size() == size_t(t.width) * t.height)
         tex = glm::uvec4(offsets[size_t(m.texture)], t.width, t.height,
-                         1u | (t.clamp_s ? 2u : 0u) | (t.clamp_t ? 4u : 0u));
+                         ri::TEXTURE_PRESENT | (t.clamp_s ? ri::TEXTURE_CLAMP_S : 0u) |
+                             (t.clamp_t ? ri::TEXTURE_CLAMP_T : 0u));
     }
     mats.push_back(glm::vec4(as_float(tex.x), as_float(tex.y), as_float(tex.z), as_float(tex.w)));
   }
@@ -159,42 +164,48 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
   Buffer out(device_, pixels * 16);
   Buffer counts(device_, pixels * 16);  // (visibility rays, texture fetches, loop iterations, 0) per pixel
 
-  // Specialization constant ids 0..4 of render.comp.
-  std::vector<uint32_t> spec = {f.front_occlusion ? 1u : 0u, f.textures ? 1u : 0u, o.rotate ? 1u : 0u,
-                                std::max(2u, f.stack_size), weighted ? 1u : 0u};
+  const std::vector<SpecConstant> spec = {{ri::SPEC_FRONT_OCCLUSION, f.front_occlusion ? 1u : 0u},
+                                          {ri::SPEC_TEXTURES, f.textures ? 1u : 0u},
+                                          {ri::SPEC_ROTATE, o.rotate ? 1u : 0u},
+                                          {ri::SPEC_STACK_SIZE, std::max(2u, f.stack_size)},
+                                          {ri::SPEC_WEIGHTED, weighted ? 1u : 0u}};
   auto& cached = pipelines_[{spirv, spec}];
-  if (!cached) cached = std::make_unique<ComputePipeline>(device_, spirv, spirv_bytes, kBindings, sizeof(Push), spec);
+  if (!cached)
+    cached = std::make_unique<ComputePipeline>(device_, spirv, spirv_bytes, ri::BINDING_COUNT, sizeof(Push), spec);
   ComputePipeline& pipeline = *cached;
+  // In binding order: BINDING_PIXELS, _NODES, _TRIS, _ATTRS, _MATERIALS, _TEXELS, _ENV, _TABLE,
+  // _COUNTS, _QUADRATURE.
+  static_assert(ri::BINDING_PIXELS == 0 && ri::BINDING_NODES == 1 && ri::BINDING_TRIS == 2 && ri::BINDING_ATTRS == 3 &&
+                ri::BINDING_MATERIALS == 4 && ri::BINDING_TEXELS == 5 && ri::BINDING_ENV == 6 &&
+                ri::BINDING_TABLE == 7 && ri::BINDING_COUNTS == 8 && ri::BINDING_QUADRATURE == 9 &&
+                ri::BINDING_COUNT == 10);
   pipeline.bind({&out, buffers_->nodes.get(), buffers_->tris.get(), buffers_->attrs.get(), buffers_->materials.get(),
                  buffers_->texels.get(), buffers_->env.get(), &table_buffer, &counts, &quadrature});
 
   Push push{};
-  const float* e = &c.position.x;
-  for (int k = 0; k < 3; ++k) {
-    push.eye[k] = e[k];
-    push.forward[k] = fw[k];
-    push.right[k] = right[k] * th * aspect;
-    push.up[k] = up[k] * th;
-  }
-  push.eye[3] = ray_offset_;
-  push.forward[3] = o.env_intensity;
-  push.size[0] = o.width;
-  push.size[1] = o.height;
-  push.size[2] = env_width_;
-  push.size[3] = env_height_;
-  push.range[2] = o.seed;
+  push.eye = c.position;
+  push.ray_offset = ray_offset_;
+  push.forward = fw;
+  push.env_intensity = o.env_intensity;
+  push.right = glm::vec4(right * th * aspect, 0.0f);
+  push.up = glm::vec4(up * th, 0.0f);
+  push.width = o.width;
+  push.height = o.height;
+  push.env_width = env_width_;
+  push.env_height = env_height_;
+  push.seed = o.seed;
 
   uint32_t chunk = o.samples_per_dispatch;
   // Few directions per dispatch: lavapipe silently ends an invocation's loops after 65535
   // iterations in all (traversal steps included), which 4096 directions at 64 x 64 exceeded.
   if (chunk == 0) chunk = uint32_t(std::clamp<size_t>((size_t(1) << 24) / pixels, 1, std::min(std::max(n, 1u), kMaxChunk)));
-  const uint32_t groups = ((o.width + kTile - 1) / kTile) * ((o.height + kTile - 1) / kTile);
+  const uint32_t groups = ((o.width + ri::TILE - 1) / ri::TILE) * ((o.height + ri::TILE - 1) / ri::TILE);
   Commands cmd(device_);
   Timestamps ts(device_, 2);
   for (uint32_t begin = 0; begin < n || begin == 0; begin += chunk) {
-    push.range[0] = begin;
-    push.range[1] = std::min(n, begin + chunk);
-    push.range[3] = (begin == 0 ? 1u : 0u) | (o.global_rotation ? 2u : 0u);
+    push.sample_begin = begin;
+    push.sample_end = std::min(n, begin + chunk);
+    push.flags = (begin == 0 ? ri::FLAG_FIRST_DISPATCH : 0u) | (o.global_rotation ? ri::FLAG_GLOBAL_ROTATION : 0u);
     VkCommandBuffer cb = cmd.begin();
     ts.reset(cb);
     ts.write(cb, 0);

@@ -74,7 +74,7 @@ class Renderer {
   std::unique_ptr<Buffers> buffers_;
   // Pipelines by (module, specialization): compiling one costs lavapipe seconds, a
   // dispatch at 64 x 64 milliseconds, and statistics render thousands of images.
-  std::map<std::pair<const uint32_t*, std::vector<uint32_t>>, std::unique_ptr<ComputePipeline>> pipelines_;
+  std::map<std::pair<const uint32_t*, std::vector<SpecConstant>>, std::unique_ptr<ComputePipeline>> pipelines_;
 };
 
 }  // namespace sbn::render

@@ -1,6 +1,7 @@
 #include "simulation/gpu_simulation.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -10,6 +11,29 @@
 #include "shaders/move.spv.h"
 
 namespace sbn {
+
+namespace si = sim_interface;
+
+// The host's view of the push block must be the shaders' (std430: scalars packed in order).
+static_assert(sizeof(si::SimPush) == 40);
+static_assert(offsetof(si::SimPush, n) == 0 && offsetof(si::SimPush, slot) == 4 && offsetof(si::SimPush, mode) == 8);
+static_assert(offsetof(si::SimPush, dt) == 12 && offsetof(si::SimPush, max_step) == 16 &&
+              offsetof(si::SimPush, damping) == 20 && offsetof(si::SimPush, qs2) == 24);
+static_assert(offsetof(si::SimPush, tolerance) == 28 && offsetof(si::SimPush, accel_cap) == 32 &&
+              offsetof(si::SimPush, antipode) == 36);
+// The force laws reach accel.comp as their enum values.
+static_assert(uint32_t(Law::InverseSquare) == si::LAW_INVERSE_SQUARE && uint32_t(Law::Cosine) == si::LAW_COSINE &&
+              uint32_t(Law::CosineAll) == si::LAW_COSINE_ALL && uint32_t(Law::Chord) == si::LAW_CHORD);
+// The CPU twin skips the same pairs as the shader.
+static_assert(float(kMinSin2) == si::MIN_S2);
+
+uint32_t checked_targets(uint32_t targets) {
+  if (targets == 0 || targets > si::MAX_TARGETS)
+    throw std::logic_error("accel.comp computes 1.." + std::to_string(si::MAX_TARGETS) +
+                           " particles per invocation (MAX_TARGETS in shaders/sim_interface.h), not " +
+                           std::to_string(targets));
+  return targets;
+}
 
 namespace {
 uint32_t bits_of(float f) {
@@ -52,22 +76,29 @@ GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, cons
       batch_(std::max(1u, iterations_per_submit)),
       qs_(params.qs > 0 ? params.qs : default_qs(n_, params.law)),
       antipode_(antipode_radius(params, n_, qs_)),
-      targets_(targets_for(device)),
+      targets_(checked_targets(targets_for(device))),
       move_local_(local_size_for(n_)),
       accel_local_(local_size_for((n_ + targets_ - 1) / targets_)),
       pos_(device, sizeof(float) * 4 * std::max(n_, 1u)),
       vel_(device, sizeof(float) * 4 * std::max(n_, 1u)),
       acc_(device, sizeof(float) * 4 * std::max(n_, 1u)),
       steps_(device, sizeof(uint32_t) * (batch_ + 1)),
-      move_(device, sbn_move_spv, sizeof(sbn_move_spv), 4, sizeof(Push), {move_local_}),
-      accel_(device, sbn_accel_spv, sizeof(sbn_accel_spv), 4, sizeof(Push),
-             {accel_local_, uint32_t(params.law), targets_, uint32_t(summation),
-              uint32_t(antipode_ > 0.0 && params.law == Law::InverseSquare)}),
+      move_(device, sbn_move_spv, sizeof(sbn_move_spv), si::BINDING_COUNT, sizeof(Push),
+            {{si::SPEC_LOCAL_SIZE, move_local_}}),
+      accel_(device, sbn_accel_spv, sizeof(sbn_accel_spv), si::BINDING_COUNT, sizeof(Push),
+             {{si::SPEC_LOCAL_SIZE, accel_local_},
+              {si::SPEC_LAW, uint32_t(params.law)},
+              {si::SPEC_TARGETS, targets_},
+              {si::SPEC_SUMMATION, uint32_t(summation)},
+              {si::SPEC_ROUND_ANTIPODE, uint32_t(antipode_ > 0.0 && params.law == Law::InverseSquare)}}),
       cmd_(device),
       timestamps_(device, 2),
       carried_step_(std::numeric_limits<float>::infinity()) {
   validate(p_, n_);
   const Points start = prepare_start(start_given, &start_report_);
+  // In binding order: BINDING_POSITIONS, _VELOCITIES, _ACCELERATIONS, _STEPS.
+  static_assert(si::BINDING_POSITIONS == 0 && si::BINDING_VELOCITIES == 1 && si::BINDING_ACCELERATIONS == 2 &&
+                si::BINDING_STEPS == 3 && si::BINDING_COUNT == 4);
   move_.bind({&pos_, &vel_, &acc_, &steps_});
   accel_.bind({&pos_, &vel_, &acc_, &steps_});
   float* x = pos_.as<float>();
@@ -81,16 +112,16 @@ GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, cons
 }
 
 GpuSimulation::Push GpuSimulation::push(uint32_t slot, uint32_t mode) const {
-  return {n_,
-          slot,
-          mode,
-          float(p_.dt),
-          float(p_.max_step),
-          float(p_.damping),
-          float(qs_ * qs_),
-          float(p_.tolerance),
-          float(std::min(acceleration_cap(p_), 1e30)),
-          float(antipode_)};
+  return {.n = n_,
+          .slot = slot,
+          .mode = mode,
+          .dt = float(p_.dt),
+          .max_step = float(p_.max_step),
+          .damping = float(p_.damping),
+          .qs2 = float(qs_ * qs_),
+          .tolerance = float(p_.tolerance),
+          .accel_cap = float(std::min(acceleration_cap(p_), 1e30)),
+          .antipode = float(antipode_)};
 }
 
 uint32_t GpuSimulation::move_groups() const { return (n_ + move_local_ - 1) / move_local_; }
@@ -101,7 +132,7 @@ uint32_t GpuSimulation::accel_groups() const {
 
 void GpuSimulation::record_initial() {
   cmd_.begin();
-  Push pc = push(1, 1);
+  Push pc = push(1, si::MODE_INITIAL);
   cmd_.dispatch(accel_, accel_groups(), &pc);
   cmd_.submit_and_wait();
 }
@@ -119,7 +150,7 @@ RunResult GpuSimulation::run(uint32_t iterations) {
     cmd_.barrier();
     timestamps_.write(cb, 0);
     for (uint32_t k = 0; k < count; ++k) {
-      Push pc = push(k + 1, 0);
+      Push pc = push(k + 1, si::MODE_ITERATE);
       cmd_.dispatch(move_, move_groups(), &pc);
       cmd_.barrier();
       cmd_.dispatch(accel_, accel_groups(), &pc);

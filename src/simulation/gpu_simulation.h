@@ -11,6 +11,7 @@
 #include "device/device.h"
 #include "device/timestamps.h"
 #include "sets/point_set.h"
+#include "shaders/sim_interface.h"
 #include "simulation/params.h"
 
 namespace sbn {
@@ -19,10 +20,14 @@ namespace sbn {
 // BlockedKahan is used by the tools; the others exist to measure what it buys
 // (docs/numerics.md).
 enum class Summation : uint32_t {
-  BlockedKahan = 0,  // 32-term partial sums, added with Kahan compensation (default)
-  Plain = 1,         // one float32 running sum over j
-  Blocked = 2,       // 32-term partial sums, added plainly
+  BlockedKahan = sim_interface::SUMMATION_BLOCKED_KAHAN,  // 32-term partial sums, Kahan-added (default)
+  Plain = sim_interface::SUMMATION_PLAIN,                 // one float32 running sum over j
+  Blocked = sim_interface::SUMMATION_BLOCKED,             // 32-term partial sums, added plainly
 };
+
+// Particles per invocation of the all-pairs shader, checked against the shader's arrays:
+// throws std::logic_error for 0 or above sim_interface::MAX_TARGETS.
+uint32_t checked_targets(uint32_t targets);
 
 class GpuSimulation {
  public:
@@ -42,10 +47,7 @@ class GpuSimulation {
   uint32_t targets_per_invocation() const { return targets_; }
 
  private:
-  struct Push {
-    uint32_t n, slot, mode;
-    float dt, max_step, damping, qs2, tolerance, accel_cap, antipode;
-  };
+  using Push = sim_interface::SimPush;
   // Particles per invocation of the all-pairs shader (they share each x_j load): 16 on
   // lavapipe, where it measured 10-20% faster than 8 (docs/speed.md); 8 elsewhere, to keep
   // register pressure GPU-sized. The result is bit-identical either way: each particle's

@@ -67,7 +67,8 @@ void validate(const SimParams& p, uint32_t n);
 // ---- Numerical guards shared by the shaders and the CPU twin (docs/numerics.md) ----
 // Pairs with |x_j x x_i|^2 <= kMinSin2 (closer than 1e-12 rad to each other or to the
 // antipode) have no usable axis and contribute nothing, like an exact zero; above it every
-// float32 weight is finite. Mirrored in shaders/accel.comp.
+// float32 weight is finite. The shaders' MIN_S2 (shaders/sim_interface.h) is this value in
+// float32, which gpu_simulation.cpp static_asserts.
 inline constexpr double kMinSin2 = 1e-24;
 // |a| is capped at kAccelCapSteps * D / dt^2, where the a dt^2/2 term of one move is already
 // 5e6 times the step limit D (the move saturates at D either way); keeps every float32

@@ -1,0 +1,100 @@
+// The host side of the host-shader contract: specialization constants reach the ids they
+// name, whatever their order in the list; a list naming an id twice is refused; and the
+// simulation refuses more particles per invocation than accel.comp's arrays hold.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "device/buffer.h"
+#include "device/commands.h"
+#include "device/compute_pipeline.h"
+#include "simulation/gpu_simulation.h"
+#include "support/vulkan_test.h"
+
+namespace sbn::test {
+namespace {
+
+// Writes its three constants, declared with ids 7, 2 and 5, to out[0..2].
+constexpr const char* kShader =
+    "#version 450\n"
+    "layout(local_size_x = 1) in;\n"
+    "layout(constant_id = 7) const uint A = 1u;\n"
+    "layout(constant_id = 2) const uint B = 2u;\n"
+    "layout(constant_id = 5) const uint C = 3u;\n"
+    "layout(std430, binding = 0) writeonly buffer Out { uint o[]; };\n"
+    "void main() { o[0] = A; o[1] = B; o[2] = C; }\n";
+
+std::vector<uint32_t> compile(const std::string& source) {
+  char dir[] = "/tmp/sbn-shader-interface-XXXXXX";
+  if (!mkdtemp(dir)) throw std::runtime_error("mkdtemp failed");
+  const std::string comp = std::string(dir) + "/t.comp", spv = std::string(dir) + "/t.spv";
+  std::ofstream(comp) << source;
+  const std::string cmd = std::string(SBN_GLSLANG) + " -V --target-env vulkan1.2 --quiet -o " + spv + " " + comp;
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(spv, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::remove(comp.c_str());
+  std::remove(spv.c_str());
+  rmdir(dir);
+  if (rc != 0 || bytes.empty() || bytes.size() % 4) throw std::runtime_error("glslang failed: " + cmd);
+  std::vector<uint32_t> words(bytes.size() / 4);
+  std::memcpy(words.data(), bytes.data(), bytes.size());
+  return words;
+}
+
+class SpecConstants : public VulkanTest {
+ protected:
+  std::vector<uint32_t> run(const std::vector<SpecConstant>& spec) {
+    static const std::vector<uint32_t> spirv = compile(kShader);
+    Buffer out(device(), 3 * sizeof(uint32_t));
+    ComputePipeline pipeline(device(), spirv.data(), spirv.size() * 4, 1, 0, spec);
+    pipeline.bind({&out});
+    Commands cmd(device());
+    cmd.begin();
+    cmd.dispatch(pipeline, 1, nullptr);
+    cmd.submit_and_wait();
+    return std::vector<uint32_t>(out.as<uint32_t>(), out.as<uint32_t>() + 3);
+  }
+};
+
+TEST_F(SpecConstants, ReachTheirIdsInAnyOrder) {
+  EXPECT_EQ(run({}), (std::vector<uint32_t>{1, 2, 3}));  // the shader's defaults
+  EXPECT_EQ(run({{5, 30}, {7, 10}}), (std::vector<uint32_t>{10, 2, 30}));
+  EXPECT_EQ(run({{7, 10}, {5, 30}, {2, 20}}), (std::vector<uint32_t>{10, 20, 30}));
+}
+
+TEST_F(SpecConstants, AnIdGivenTwiceIsRefused) {
+  try {
+    run({{5, 30}, {2, 20}, {5, 31}});
+    FAIL() << "no error";
+  } catch (const std::logic_error& e) {
+    EXPECT_STREQ(e.what(), "ComputePipeline: specialization constant id 5 given twice");
+  }
+}
+
+TEST(Targets, AboveTheShadersArraysIsRefused) {
+  EXPECT_EQ(checked_targets(1), 1u);
+  EXPECT_EQ(checked_targets(sim_interface::MAX_TARGETS), sim_interface::MAX_TARGETS);
+  for (uint32_t bad : {0u, sim_interface::MAX_TARGETS + 1}) {
+    try {
+      checked_targets(bad);
+      FAIL() << bad << " accepted";
+    } catch (const std::logic_error& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "accel.comp computes 1..16 particles per invocation (MAX_TARGETS in shaders/sim_interface.h), not " +
+                    std::to_string(bad));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sbn::test
