@@ -17,7 +17,8 @@ class UniqueHandle {
   // Empty, with the function that will destroy what out() receives.
   explicit UniqueHandle(std::function<void(Handle)> destroy) : destroy_(std::move(destroy)) {}
   ~UniqueHandle() { reset(); }
-  UniqueHandle(UniqueHandle&& o) noexcept : handle_(std::exchange(o.handle_, Handle(VK_NULL_HANDLE))), destroy_(std::move(o.destroy_)) {}
+  UniqueHandle(UniqueHandle&& o) noexcept
+      : handle_(std::exchange(o.handle_, Handle(VK_NULL_HANDLE))), destroy_(std::move(o.destroy_)) {}
   UniqueHandle& operator=(UniqueHandle&& o) noexcept {
     if (this != &o) {
       reset();
@@ -47,7 +48,8 @@ class UniqueHandle {
 
 // A handle owned by a device, destroyed by the usual vkDestroyX(device, handle, nullptr).
 template <class Handle>
-UniqueHandle<Handle> device_owned(VkDevice device, void(VKAPI_PTR* destroy)(VkDevice, Handle, const VkAllocationCallbacks*)) {
+UniqueHandle<Handle> device_owned(VkDevice device,
+                                  void(VKAPI_PTR* destroy)(VkDevice, Handle, const VkAllocationCallbacks*)) {
   return UniqueHandle<Handle>([device, destroy](Handle h) { destroy(device, h, nullptr); });
 }
 

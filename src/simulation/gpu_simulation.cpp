@@ -24,6 +24,9 @@ static_assert(offsetof(si::SimPush, tolerance) == 28 && offsetof(si::SimPush, ac
 // The force laws reach accel.comp as their enum values.
 static_assert(uint32_t(Law::InverseSquare) == si::LAW_INVERSE_SQUARE && uint32_t(Law::Cosine) == si::LAW_COSINE &&
               uint32_t(Law::CosineAll) == si::LAW_COSINE_ALL && uint32_t(Law::Chord) == si::LAW_CHORD);
+// bind() takes the buffers in binding order: positions, velocities, accelerations, steps.
+static_assert(si::BINDING_POSITIONS == 0 && si::BINDING_VELOCITIES == 1 && si::BINDING_ACCELERATIONS == 2 &&
+              si::BINDING_STEPS == 3 && si::BINDING_COUNT == 4);
 // The CPU twin skips the same pairs as the shader.
 static_assert(float(kMinSin2) == si::MIN_S2);
 
@@ -96,9 +99,6 @@ GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, cons
       carried_step_(std::numeric_limits<float>::infinity()) {
   validate(p_, n_);
   const Points start = prepare_start(start_given, &start_report_);
-  // In binding order: BINDING_POSITIONS, _VELOCITIES, _ACCELERATIONS, _STEPS.
-  static_assert(si::BINDING_POSITIONS == 0 && si::BINDING_VELOCITIES == 1 && si::BINDING_ACCELERATIONS == 2 &&
-                si::BINDING_STEPS == 3 && si::BINDING_COUNT == 4);
   move_.bind({&pos_, &vel_, &acc_, &steps_});
   accel_.bind({&pos_, &vel_, &acc_, &steps_});
   float* x = pos_.as<float>();

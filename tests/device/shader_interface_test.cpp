@@ -1,8 +1,10 @@
-// The host side of the host-shader contract: specialization constants reach the ids they
-// name, whatever their order in the list; a list naming an id twice is refused; and the
-// simulation refuses more particles per invocation than accel.comp's arrays hold.
+// The host side of the host-shader contract: the host's push block has the offsets the
+// simulation shaders read; specialization constants reach the ids they name, whatever their
+// order in the list; a list naming an id twice is refused; and the simulation refuses more
+// particles per invocation than accel.comp's arrays hold.
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -17,7 +19,11 @@
 #include "device/buffer.h"
 #include "device/commands.h"
 #include "device/compute_pipeline.h"
+#include "shaders/accel.spv.h"
+#include "shaders/move.spv.h"
+#include "shaders/sim_interface.h"
 #include "simulation/gpu_simulation.h"
+#include "support/push_block_offsets.h"
 #include "support/vulkan_test.h"
 
 namespace sbn::test {
@@ -49,6 +55,16 @@ std::vector<uint32_t> compile(const std::string& source) {
   std::vector<uint32_t> words(bytes.size() / 4);
   std::memcpy(words.data(), bytes.data(), bytes.size());
   return words;
+}
+
+TEST(SimPush, HasTheOffsetsTheShadersRead) {
+  using P = sim_interface::SimPush;
+  const std::vector<uint32_t> host = {offsetof(P, n),        offsetof(P, slot),     offsetof(P, mode),
+                                      offsetof(P, dt),       offsetof(P, max_step), offsetof(P, damping),
+                                      offsetof(P, qs2),      offsetof(P, tolerance), offsetof(P, accel_cap),
+                                      offsetof(P, antipode)};
+  EXPECT_EQ(push_block_offsets(sbn_accel_spv, sizeof(sbn_accel_spv)), host);
+  EXPECT_EQ(push_block_offsets(sbn_move_spv, sizeof(sbn_move_spv)), host);
 }
 
 class SpecConstants : public VulkanTest {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -15,6 +16,8 @@
 #include "render/sky.h"
 #include "render/variants.h"
 #include "render/render_fixtures.h"
+#include "shaders/render/render_interface.h"
+#include "support/push_block_offsets.h"
 #include "support/vulkan_test.h"
 #include "tables/table_loader.h"
 
@@ -68,6 +71,19 @@ class Render : public sbn::test::VulkanTest {};
 
 // A white-ish sphere (albedo 0.8) under a constant environment of radiance 1: every visible
 // point integrates albedo/pi * integral of max(0, n.w) over the sphere = albedo/pi * pi = 0.8.
+// The host's push block (render_interface.h) has the offsets every compiled variant reads.
+TEST(RenderPush, HasTheOffsetsEveryVariantReads) {
+  using P = render_interface::RenderPush;
+  const std::vector<uint32_t> host = {
+      offsetof(P, eye),       offsetof(P, ray_offset), offsetof(P, forward),      offsetof(P, env_intensity),
+      offsetof(P, right),     offsetof(P, up),         offsetof(P, width),        offsetof(P, height),
+      offsetof(P, env_width), offsetof(P, env_height), offsetof(P, sample_begin), offsetof(P, sample_end),
+      offsetof(P, seed),      offsetof(P, flags)};
+  ASSERT_FALSE(table_variants().empty());
+  for (const TableVariant& v : table_variants())
+    EXPECT_EQ(sbn::test::push_block_offsets(v.spirv, v.spirv_bytes), host) << v.name;
+}
+
 TEST_F(Render, SphereUnderConstantEnvironmentIntegratesToTheAnalyticValue) {
   Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f);
   Renderer r(device(), s, constant_env(1.0f));
