@@ -50,19 +50,10 @@ int run_tool(const char* tool, int (*body)(int, char**), int argc, char** argv) 
       return 1;
     }
     return finish_stdout(tool, rc);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "%s: %s\n", tool, e.what());
-    return 2;
-  } catch (const NoDeviceError& e) {
-    std::fprintf(stderr, "%s: %s\n", tool, e.what());
-    return 2;
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "%s: %s\n", tool, e.what());
-    return 2;
   } catch (const VulkanError& e) {
     std::fprintf(stderr, "%s: Vulkan error: %s\n", tool, e.what());
     return 1;
-  } catch (const std::exception& e) {
+  } catch (const std::exception& e) {  // UsageError, NoDeviceError, bad input, I/O
     std::fprintf(stderr, "%s: %s\n", tool, e.what());
     return 2;
   }

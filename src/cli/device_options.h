@@ -26,9 +26,10 @@ struct DeviceSession {
 // Validation is on when --validation is given or SBN_VALIDATION=1 is set (tests set it).
 DeviceSession open_device(const Args& args);
 
-// Runs body and maps errors to exit codes: usage, input and no-device errors print
-// "tool: message" and return 2; any other error returns 1. A run that produced Vulkan
-// validation errors returns 1 even if body succeeded.
+// Runs body and maps errors to exit codes, each error printed as one "tool: message" line:
+// a Vulkan call that failed (VulkanError) returns 1; every other error (usage, input, no
+// device, I/O) returns 2. A run that produced Vulkan validation errors returns 1 even if
+// body succeeded.
 int run_tool(const char* tool, int (*body)(int, char**), int argc, char** argv);
 
 }  // namespace sbn

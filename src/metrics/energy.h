@@ -4,10 +4,11 @@
 
 namespace sbn {
 
-// Points are renormalised in double first. Double precision throughout. Distances come from the coordinate differences (not
-// sqrt(2 - 2 dot), which cancels for close pairs); each row is summed on its own and
-// the rows are added in order with compensated summation, so the result does not
-// depend on the thread count and stays accurate at N = 16384.
+// Points are renormalised in double first; double precision throughout. Distances come
+// from the coordinate differences (not sqrt(2 - 2 dot), which cancels for close pairs);
+// each row is summed on its own and the rows are added in order with compensated
+// summation, so the result does not depend on the thread count and stays accurate at
+// N = 16384.
 double energy(const Points& points);
 
 }  // namespace sbn

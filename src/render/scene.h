@@ -1,7 +1,7 @@
 #pragma once
 // What the renderer draws: a world-space triangle soup with per-corner normals and texture
 // coordinates, materials (base colour factor and texture), and an optional camera.
-// glTF files become this (gltf_loader.h); tests and the scene generator build it directly.
+// glTF files become this (gltf.h); tests and the scene generator build it directly.
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>

@@ -26,8 +26,8 @@ class CpuSimulation {
  public:
   // The start goes through prepare_start() (degenerate starts are jittered, bad ones throw).
   CpuSimulation(const SimParams& params, const Points& start);
-  // Runs Algorithm 1 until max_iterations or until an iteration moves no particle more
-  // than the tolerance; can be called again to continue.
+  // Runs up to `iterations` more iterations of Algorithm 1, stopping early once an
+  // iteration moves no particle more than the tolerance; can be called again to continue.
   RunResult run(uint32_t iterations);
   const Points& positions() const { return x_; }
   const std::vector<glm::dvec3>& accelerations() const { return a_; }
