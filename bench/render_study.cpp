@@ -59,8 +59,7 @@ int study(int argc, char** argv) {
   for (const char* required : {"scene", "env", "out"})
     if (!args.has(required)) throw UsageError(std::string("--") + required + " is required (see --help)");
   const std::vector<std::string> sets = split_list(args.get("sets", "sbn,fibonacci,hammersley,sobol,lp,random"));
-  std::vector<uint32_t> sizes;
-  for (const std::string& s : split_list(args.get("sizes", "16,32,64,128,256"))) sizes.push_back(uint32_t(std::stoul(s)));
+  const std::vector<uint32_t> sizes = args.integer_list("sizes", "16,32,64,128,256", 1, 1u << 20);
   std::vector<const TableVariant*> variants;
   for (const std::string& set : sets)
     for (uint32_t n : sizes) variants.push_back(&find_variant(set, n));  // unknown ones fail before rendering
