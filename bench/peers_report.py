@@ -27,13 +27,19 @@ def run(*args):
     return subprocess.run(args, check=True, capture_output=True, text=True, env=env).stdout
 
 
+def sbn_table(n):
+    # The committed table of N points, by the manifest (not by re-typing the naming rule).
+    with open(os.path.join(root, "tables", "manifest.json")) as f:
+        bins = {t["n"]: t["bin"]["file"] for t in json.load(f)["tables"]}
+    return os.path.join(root, "tables", bins[n])
+
+
 def points_file(method, n):
     path = os.path.join(tmp, f"{method}_{n}.txt")
     if not os.path.exists(path):
         if method == "sbn":
             with open(path, "w") as f:
-                f.write(run(os.path.join(build, "src/sbn-table"), "dump",
-                            os.path.join(root, "tables", f"sbn_{n:04d}.bin")))
+                f.write(run(os.path.join(build, "src/sbn-table"), "dump", sbn_table(n)))
         else:
             run(os.path.join(build, "src/sbn-gen"), "--method", method, "--n", str(n), "--seed", "1", "--out", path)
     return path

@@ -36,7 +36,7 @@ for tool in "$study" "$sky" "$render"; do
   [ -x "$tool" ] || { echo "render_study: $tool is missing; build first" >&2; exit 2; }
 done
 for n in ${sizes//,/ }; do
-  "$render" --list-tables | grep -q "^sbn_$(printf %04d "$n") " ||
+  "$render" --list-tables | grep -qE "^[a-z0-9_]+ +sbn +N=$n " ||
     { echo "render_study: no SBN table with $n directions in this build; configure with" \
         "-DSBN_RENDER_SIZES=\"${sizes//,/;}\"" >&2; exit 2; }
 done
