@@ -24,7 +24,6 @@ const char* kHelp =
     "Writes SET_NNNN.h/.bin, sbn_tables.h and manifest.json into DIR for every set and size\n"
     "(and each --extra pair). The random set uses --seed (default 1). Exit 0, or 2 on bad input.\n";
 
-
 // A file that is missing or unreadable counts as different: it is rewritten.
 bool holds(const std::filesystem::path& p, const std::string& bytes) {
   try {

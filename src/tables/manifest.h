@@ -30,7 +30,7 @@ inline constexpr const char* kIndexHeaderName = "sbn_tables.h";
 
 // File name -> bytes of everything write_table_set writes (tables sorted by N, then name).
 // Same inputs, same bytes. Throws std::invalid_argument for a bad table, duplicate names,
-// or a bad command/tool version.
+// or a bad command, tool version or kind.
 std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> tables, const TableSetOptions& options);
 
 // Creates dir if needed and writes format_table_set's files as one transaction
