@@ -42,7 +42,7 @@ link "$work/fuzz_manifest" "$src/tests/fuzz/fuzz_manifest.cpp" "$src/src/tables/
   "$src/src/tables/table_loader.cpp" "$src/src/tables/table.cpp" "$src/src/tables/table_bin.cpp" \
   "$src/src/tables/table_header.cpp" "$src/src/tables/oct32.cpp" "$src/src/tables/sha256.cpp" \
   "$src/src/util/directory_lock.cpp" "$src/src/util/directory_swap.cpp" "$src/src/util/fault_point.cpp" \
-  "$src/src/util/atomic_file.cpp" -- -lcrypto
+  "$src/src/util/atomic_file.cpp" "$src/src/util/hex.cpp" -- -lcrypto
 
 # Seed corpora: real tables (and damaged copies of one), typical size specs, and for glTF
 # the committed regression set (tests/fuzz/gltf_corpus: part of the KhronosGroup

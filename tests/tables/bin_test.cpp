@@ -190,8 +190,7 @@ TEST(Loader, RejectsNanInfiniteAndNegativeQs) {
   const double nan = std::nan(""), inf = HUGE_VAL;
   for (double qs : {nan, inf, -inf, -1.0}) {
     std::string b = encode_table_bin(fibonacci_table(16));
-    uint64_t u;
-    std::memcpy(&u, &qs, 8);
+    const uint64_t u = std::bit_cast<uint64_t>(qs);
     put_u32(b, 24, uint32_t(u));
     put_u32(b, 28, uint32_t(u >> 32));
     reseal_header(b);
