@@ -39,7 +39,7 @@ if(SBN_BUILD_TOOLS)
   find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
   find_package(glm REQUIRED)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
-  include(cmake/sbn_shaders.cmake)
+  include(${PROJECT_SOURCE_DIR}/cmake/sbn_shaders.cmake)
   if(SBN_BUILD_TESTS)
     enable_language(C)  # the header tests compile C programs
     find_package(GTest REQUIRED)
