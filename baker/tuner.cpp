@@ -28,7 +28,6 @@ Candidate run_dynamics(const Device& device, const TuneSettings& s, const std::s
   SimParams p;
   p.law = s.law;
   p.qs = qs;
-  p.max_iterations = s.max_iterations;
   p.tolerance = s.tolerance;
   GpuSimulation sim(device, p, start);
   PlateauRun run = run_to_plateau(sim, {s.max_iterations, s.check_every, s.plateau});

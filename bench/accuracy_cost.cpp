@@ -12,8 +12,7 @@
 #include "cli/device_options.h"
 #include "metrics/energy.h"
 #include "sets/basic_sets.h"
-#include "simulation/cpu_twin.h"
-#include "simulation/gpu_simulation.h"
+#include "simulation/simulation.h"
 #include "util/atomic_file.h"
 
 namespace {
@@ -37,9 +36,8 @@ std::vector<uint32_t> parse_list(const std::string& s) {
   return out;
 }
 
-// Runs one engine through the checkpoints; `step(k)` advances k iterations.
-template <class Sim>
-void trace(Sim& sim, const std::vector<uint32_t>& checkpoints, uint32_t limit, Sample base, std::vector<Sample>& out) {
+// Runs one engine through the checkpoints.
+void trace(Simulation& sim, const std::vector<uint32_t>& checkpoints, uint32_t limit, Sample base, std::vector<Sample>& out) {
   double seconds = 0;
   uint32_t done = 0;
   base.iterations = 0;
@@ -89,17 +87,16 @@ int bench(int argc, char** argv) {
         p.tolerance = 0;  // every run goes to every checkpoint
         Sample base{n, std::string(law_name(law)), start, "", 0, 0, 0};
         {
-          GpuSimulation gpu(*s.device, p, x0);
-          gpu.run(1);  // lavapipe compiles shaders at the first dispatch: keep it out of the timing
-          GpuSimulation sim(*s.device, p, x0);
+          // lavapipe compiles shaders at the first dispatch: keep it out of the timing.
+          auto warm_up = make_simulation(Engine::Gpu, s.device.get(), p, x0);
+          warm_up->run(1);
           base.engine = "gpu-float32";
-          trace(sim, checkpoints, max_it, base, samples);
+          trace(*make_simulation(Engine::Gpu, s.device.get(), p, x0), checkpoints, max_it, base, samples);
         }
         uint32_t twin_limit = std::min<double>(max_it, twin_pairs / (double(n) * n));
         if (twin_limit >= checkpoints[0]) {
-          CpuSimulation twin(p, x0);
           base.engine = "cpu-double";
-          trace(twin, checkpoints, twin_limit, base, samples);
+          trace(*make_simulation(Engine::Cpu, nullptr, p, x0), checkpoints, twin_limit, base, samples);
         }
       }
 

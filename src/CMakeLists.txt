@@ -13,7 +13,8 @@ add_library(sbn_device STATIC device/vk_check.cpp device/instance.cpp device/dev
 target_include_directories(sbn_device PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sbn_device PUBLIC Vulkan::Vulkan)
 
-add_library(sbn_simulation STATIC simulation/params.cpp simulation/cpu_twin.cpp simulation/gpu_simulation.cpp)
+add_library(sbn_simulation STATIC simulation/params.cpp simulation/start.cpp simulation/simulation.cpp
+            simulation/cpu_twin.cpp simulation/gpu_simulation.cpp)
 target_link_libraries(sbn_simulation PUBLIC sbn_device sbn_sets PRIVATE sbn_shaders OpenMP::OpenMP_CXX)
 
 # The double-precision descent of eq. 4 (the bake's last stage): CPU only, no Vulkan.

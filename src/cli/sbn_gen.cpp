@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <cstdio>
+#include <memory>
 #include <string>
 
 #include "cli/args.h"
@@ -12,10 +13,9 @@
 #include "sets/basic_sets.h"
 #include "sets/named_sets.h"
 #include "sets/point_file.h"
-#include "simulation/cpu_twin.h"
 #include "simulation/energy_descent.h"
-#include "simulation/gpu_simulation.h"
 #include "simulation/run_to_plateau.h"
+#include "simulation/simulation.h"
 
 namespace {
 
@@ -71,16 +71,19 @@ int gen(int argc, char** argv) {
   SimParams p;
   p.law = parse_law(args.get("law", "inverse-square"));
   p.qs = args.number("qs", 0.0, 0.0, 1e12);
-  p.dt = args.number("dt", p.dt, 1e-12, 1e6);
-  p.max_step = args.number("max-step", p.max_step, 1e-12, 0.25);
+  p.dt = args.number("dt", p.dt, kMinDt, kMaxDt);
+  p.max_step = args.number("max-step", p.max_step, 1e-12, kMaxStep);
   p.damping = args.number("damping", p.damping, 0.0, 1.0);
-  p.max_iterations = uint32_t(args.integer("iterations", 4000, 0, 100000000));
   p.tolerance = args.number("tolerance", 1e-6, 0.0, 1.0);
-  const double plateau = args.number("plateau", PlateauRule{}.plateau, 0.0, 1.0);
+  PlateauRule rule;
+  rule.max_iterations = uint32_t(args.integer("iterations", rule.max_iterations, 0, 100000000));
+  rule.plateau = args.number("plateau", rule.plateau, 0.0, 1.0);
   DescentSettings descent;
   descent.max_iterations = uint32_t(args.integer("descent-iterations", descent.max_iterations, 0, 100000000));
-  std::string engine = args.get("engine", "gpu");
-  if (engine != "gpu" && engine != "cpu") throw UsageError("unknown --engine '" + engine + "' (gpu or cpu)");
+  std::string engine_text = args.get("engine", "gpu");
+  if (engine_text != "gpu" && engine_text != "cpu")
+    throw UsageError("unknown --engine '" + engine_text + "' (gpu or cpu)");
+  const Engine engine = parse_engine(engine_text);
   if (args.has("qs") && !(p.qs > 0.0)) throw UsageError("--qs must be > 0");
   validate(p, n);
 
@@ -100,15 +103,12 @@ int gen(int argc, char** argv) {
     if (start.size() != n)
       throw UsageError("--init file '" + init + "' holds " + std::to_string(start.size()) + " points, --n is " +
                        std::to_string(n));
-    PlateauRule rule;
-    rule.max_iterations = p.max_iterations;
-    rule.plateau = plateau;
     // Below kTinyN, random starts: several seeded starts, the lowest final energy kept.
     const uint32_t starts = init == "random" && n < kTinyN ? kTinyNStarts : 1;
     PlateauRun run;
     double dynamics_energy = 0, best = INFINITY;
     char stage2[160] = " descent=off";
-    auto one_start = [&](auto& sim) {
+    auto one_start = [&](Simulation& sim) {
       if (sim.start_report().jittered) std::fprintf(stderr, "sbn-gen: %s\n", describe(sim.start_report()).c_str());
       PlateauRun this_run = run_to_plateau(sim, rule);
       Points pts = sim.positions();
@@ -127,22 +127,14 @@ int gen(int argc, char** argv) {
     };
     auto start_k = [&](uint32_t k) { return k == 0 ? start : random_points(n, start_seed(seed, k)); };
     std::string device_name;
-    double qs;
-    if (engine == "gpu") {
-      DeviceSession s = open_device(args);
-      for (uint32_t k = 0; k < starts; ++k) {
-        GpuSimulation sim(*s.device, p, start_k(k));
-        one_start(sim);
-        qs = sim.qs();
-      }
-      device_name = s.device->name();
-    } else {
-      for (uint32_t k = 0; k < starts; ++k) {
-        CpuSimulation sim(p, start_k(k));
-        one_start(sim);
-        qs = sim.qs();
-      }
-      device_name = "cpu-twin (double)";
+    double qs = 0;
+    DeviceSession s;
+    if (engine == Engine::Gpu) s = open_device(args);
+    for (uint32_t k = 0; k < starts; ++k) {
+      std::unique_ptr<Simulation> sim = make_simulation(engine, s.device.get(), p, start_k(k));
+      one_start(*sim);
+      qs = sim->qs();
+      device_name = sim->engine_name();
     }
     const RunResult& r = run.run;
     if (starts > 1) {

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace sbn {
 
@@ -46,7 +47,7 @@ glm::dvec3 rotate_by_axis(const glm::dvec3& x, const glm::dvec3& d) {
   if (!(phi2 > 0.0)) return x;
   double phi = std::sqrt(phi2);
   glm::dvec3 k = d / phi;
-  // |phi| <= 0.25: the truncation error of these series is below 1e-9.
+  // |phi| <= kMaxStep (0.25): the truncation error of these series is below 1e-9.
   double s = phi * (1.0 - phi2 / 6.0 * (1.0 - phi2 / 20.0 * (1.0 - phi2 / 42.0)));
   double one_minus_c = phi2 / 2.0 * (1.0 - phi2 / 12.0 * (1.0 - phi2 / 30.0));
   glm::dvec3 r = x * (1.0 - one_minus_c) + glm::cross(k, x) * s + k * (glm::dot(k, x) * one_minus_c);
@@ -54,15 +55,17 @@ glm::dvec3 rotate_by_axis(const glm::dvec3& x, const glm::dvec3& d) {
 }
 
 CpuSimulation::CpuSimulation(const SimParams& params, const Points& start)
-    : p_(params),
-      qs_(params.qs > 0 ? params.qs : default_qs(uint32_t(start.size()), params.law)),
-      last_max_step_(std::numeric_limits<double>::infinity()) {
-  validate(p_, uint32_t(start.size()));
-  x_ = prepare_start(start, &start_report_);
-  w_.assign(x_.size(), glm::dvec3(0.0));
-  antipode_ = antipode_radius(p_, uint32_t(x_.size()), qs_);
-  a_ = cpu_accelerations(x_, p_.law, qs_, acceleration_cap(p_), antipode_);
-}
+    : CpuSimulation(set_up_run(params, start)) {}
+
+CpuSimulation::CpuSimulation(RunSetup setup)
+    : p_(setup.params),
+      qs_(setup.qs),
+      antipode_(setup.antipode),
+      start_report_(setup.report),
+      x_(std::move(setup.start)),
+      w_(x_.size(), glm::dvec3(0.0)),
+      a_(cpu_accelerations(x_, p_.law, qs_, acceleration_cap(p_), antipode_)),
+      last_max_step_(std::numeric_limits<double>::infinity()) {}
 
 RunResult CpuSimulation::run(uint32_t iterations) {
   auto t0 = std::chrono::steady_clock::now();

@@ -6,6 +6,7 @@
 
 #include "sets/point_set.h"
 #include "simulation/params.h"
+#include "simulation/simulation.h"
 
 namespace sbn {
 
@@ -22,27 +23,27 @@ std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs,
 // the shader and the twin agree), then renormalises.
 glm::dvec3 rotate_by_axis(const glm::dvec3& x, const glm::dvec3& d);
 
-class CpuSimulation {
+class CpuSimulation : public Simulation {
  public:
-  // The start goes through prepare_start() (degenerate starts are jittered, bad ones throw).
+  // set_up_run() first: bad parameters or starts throw, degenerate starts are jittered.
   CpuSimulation(const SimParams& params, const Points& start);
-  // Runs Algorithm 1 until max_iterations or until an iteration moves no particle more
-  // than the tolerance; can be called again to continue.
-  RunResult run(uint32_t iterations);
-  const Points& positions() const { return x_; }
-  const std::vector<glm::dvec3>& accelerations() const { return a_; }
-  const StartReport& start_report() const { return start_report_; }
-  double qs() const { return qs_; }
-  double antipode() const { return antipode_; }
+  RunResult run(uint32_t iterations) override;
+  Points positions() const override { return x_; }
+  std::vector<glm::dvec3> accelerations() const override { return a_; }
+  const StartReport& start_report() const override { return start_report_; }
+  double qs() const override { return qs_; }
+  double antipode() const override { return antipode_; }
+  std::string engine_name() const override { return "cpu-twin (double)"; }
 
  private:
+  explicit CpuSimulation(RunSetup setup);
+
   SimParams p_;
-  double qs_;
+  double qs_, antipode_;
+  StartReport start_report_;
   Points x_;
   std::vector<glm::dvec3> w_, a_;
   double last_max_step_;
-  double antipode_ = 0.0;
-  StartReport start_report_;
 };
 
 }  // namespace sbn

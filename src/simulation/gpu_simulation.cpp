@@ -44,37 +44,42 @@ uint32_t checked_n(const Device& device, size_t n) {
 
 }  // namespace
 
-GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, const Points& start_given,
+GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, const Points& start,
                              uint32_t iterations_per_submit, Summation summation)
+    : GpuSimulation(device, set_up_run(params, start), iterations_per_submit, summation) {}
+
+// Every member from n_ on may rely on a valid setup: set_up_run() has run, and checked_n()
+// runs before the first buffer.
+GpuSimulation::GpuSimulation(const Device& device, RunSetup setup, uint32_t iterations_per_submit,
+                             Summation summation)
     : device_(device),
-      p_(params),
-      n_(checked_n(device, start_given.size())),
+      p_(setup.params),
+      n_(checked_n(device, setup.start.size())),
       batch_(std::max(1u, iterations_per_submit)),
-      qs_(params.qs > 0 ? params.qs : default_qs(n_, params.law)),
-      antipode_(antipode_radius(params, n_, qs_)),
+      qs_(setup.qs),
+      antipode_(setup.antipode),
       targets_(targets_for(device)),
       move_local_(local_size_for(n_)),
       accel_local_(local_size_for((n_ + targets_ - 1) / targets_)),
-      pos_(device, sizeof(float) * 4 * std::max(n_, 1u)),
-      vel_(device, sizeof(float) * 4 * std::max(n_, 1u)),
-      acc_(device, sizeof(float) * 4 * std::max(n_, 1u)),
+      pos_(device, sizeof(float) * 4 * n_),
+      vel_(device, sizeof(float) * 4 * n_),
+      acc_(device, sizeof(float) * 4 * n_),
       steps_(device, sizeof(uint32_t) * (batch_ + 1)),
       move_(device, sbn_move_spv, sizeof(sbn_move_spv), 4, sizeof(Push), {move_local_}),
       accel_(device, sbn_accel_spv, sizeof(sbn_accel_spv), 4, sizeof(Push),
-             {accel_local_, uint32_t(params.law), targets_, uint32_t(summation),
-              uint32_t(antipode_ > 0.0 && params.law == Law::InverseSquare)}),
+             {accel_local_, uint32_t(p_.law), targets_, uint32_t(summation),
+              uint32_t(antipode_ > 0.0 && p_.law == Law::InverseSquare)}),
       cmd_(device),
       timestamps_(device, 2),
-      carried_step_(std::numeric_limits<float>::infinity()) {
-  validate(p_, n_);
-  const Points start = prepare_start(start_given, &start_report_);
+      carried_step_(std::numeric_limits<float>::infinity()),
+      start_report_(setup.report) {
   move_.bind({&pos_, &vel_, &acc_, &steps_});
   accel_.bind({&pos_, &vel_, &acc_, &steps_});
   float* x = pos_.as<float>();
   for (uint32_t i = 0; i < n_; ++i) {
-    x[4 * i + 0] = float(start[i].x);
-    x[4 * i + 1] = float(start[i].y);
-    x[4 * i + 2] = float(start[i].z);
+    x[4 * i + 0] = float(setup.start[i].x);
+    x[4 * i + 1] = float(setup.start[i].y);
+    x[4 * i + 2] = float(setup.start[i].z);
     x[4 * i + 3] = 0.0f;
   }
   record_initial();

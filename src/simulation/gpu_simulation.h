@@ -12,6 +12,7 @@
 #include "device/timestamps.h"
 #include "sets/point_set.h"
 #include "simulation/params.h"
+#include "simulation/simulation.h"
 
 namespace sbn {
 
@@ -24,19 +25,20 @@ enum class Summation : uint32_t {
   Blocked = 2,       // 32-term partial sums, added plainly
 };
 
-class GpuSimulation {
+class GpuSimulation : public Simulation {
  public:
-  // Uploads the start (after prepare_start(): degenerate starts are jittered, bad ones
-  // throw), computes the initial accelerations (velocities start at 0).
+  // set_up_run() and the device's limits first, so bad parameters or starts throw before
+  // any buffer or pipeline exists (degenerate starts are jittered). Then uploads the start
+  // and computes the initial accelerations (velocities start at 0).
   GpuSimulation(const Device& device, const SimParams& params, const Points& start,
                 uint32_t iterations_per_submit = 64, Summation summation = Summation::BlockedKahan);
-  // Runs up to `iterations` more iterations, stopping early on convergence.
-  RunResult run(uint32_t iterations);
-  Points positions() const;
-  std::vector<glm::dvec3> accelerations() const;
-  double qs() const { return qs_; }
-  const StartReport& start_report() const { return start_report_; }
-  double antipode() const { return antipode_; }
+  RunResult run(uint32_t iterations) override;
+  Points positions() const override;
+  std::vector<glm::dvec3> accelerations() const override;
+  double qs() const override { return qs_; }
+  const StartReport& start_report() const override { return start_report_; }
+  double antipode() const override { return antipode_; }
+  std::string engine_name() const override { return device_.name(); }
   // Dispatch shape of the all-pairs kernel (for reports).
   uint32_t accel_local_size() const { return accel_local_; }
   uint32_t targets_per_invocation() const { return targets_; }
@@ -51,6 +53,7 @@ class GpuSimulation {
   // register pressure GPU-sized. The result is bit-identical either way: each particle's
   // sum runs over j in the same order.
   static uint32_t targets_for(const Device& device) { return device.is_lavapipe() ? 16 : 8; }
+  GpuSimulation(const Device& device, RunSetup setup, uint32_t iterations_per_submit, Summation summation);
   void record_initial();
   Push push(uint32_t slot, uint32_t mode) const;
   uint32_t move_groups() const;

@@ -1,12 +1,11 @@
 #pragma once
-// Parameters of the paper's particle simulation (Wong & Wong 2018, Algorithm 1), and the
-// checks every run's inputs go through (both engines): validate() for the parameters,
-// prepare_start() for the starting points. docs/numerics.md says why each guard exists.
+// Parameters of the paper's particle simulation (Wong & Wong 2018, Algorithm 1), the values
+// derived from them (charge, antipode radius, acceleration cap) and validate(), which both
+// engines run before anything else. The starting points are checked in start.h.
+// docs/numerics.md says why each guard exists.
 #include <cstdint>
 #include <string>
 #include <string_view>
-
-#include "sets/point_set.h"
 
 namespace sbn {
 
@@ -28,7 +27,6 @@ struct SimParams {
   double dt = 1e-3;         // time step (the paper does not give one)
   double max_step = 1.6e-3; // D: max angular displacement per iteration, rad
   double damping = 0.95;    // S: velocity kept per iteration
-  uint32_t max_iterations = 2000;
   // Stop once no particle moved more than this (rad) in one iteration; 0 = never.
   double tolerance = 0.0;
   // Inverse-square law only: pairs within this radius (in sin theta) of the antipode get
@@ -47,19 +45,29 @@ inline constexpr uint32_t kTinyNStarts = 4;
 inline uint64_t start_seed(uint64_t seed, uint32_t k) { return seed + uint64_t(k) * 0x9E3779B97F4A7C15ull; }
 inline constexpr double kTinyQs = 30.0;
 
-// The charge used when none is given: 10 (1024/N)^0.625 for N >= kTinyN (see
+// The charge used when none is given: large_n_qs(N) for N >= kTinyN (see
 // docs/simulation.md for how it was chosen), kTinyQs below (docs/numerics.md).
 double default_qs(uint32_t n, Law law);
+// 10 (1024/N)^0.625, the default charge for N >= kTinyN (probe.cpp also tries it below).
+double large_n_qs(uint32_t n);
+// The charge a run uses: p.qs, or default_qs(N, p.law) when p.qs is 0.
+double run_qs(const SimParams& p, uint32_t n);
 
 // The antipode radius a run uses (see SimParams::antipode_radius): the given one, or for
 // the automatic setting (qs dt)^2 clamped to [1e-5, 1e-2] when N < kTinyN and the law is
 // inverse-square, else 0. (qs dt)^2 keeps the rounded well's stiffness times dt^2 at
 // 1/pi^2, well inside the integrator's stable range.
 double antipode_radius(const SimParams& p, uint32_t n, double qs);
+// (qs dt)^2 clamped to [kMinAntipodeRadius, kMaxAntipodeRadius]: the automatic radius.
+inline constexpr double kMinAntipodeRadius = 1e-5, kMaxAntipodeRadius = 1e-2;
+double rounded_antipode_radius(double qs, double dt);
 
 // Ranges validate() accepts: qs^2 and the products below must stay finite in float32.
 inline constexpr double kMaxQs = 1e15;
 inline constexpr double kMinDt = 1e-12, kMaxDt = 1e6;
+// Largest D (max_step) validate() accepts: the series for sin and 1 - cos in the rotation
+// (cpu_twin.cpp, sim_common.glsl) are exact to 1e-9 up to this angle, rad.
+inline constexpr double kMaxStep = 0.25;
 
 // Throws std::invalid_argument naming the bad field.
 void validate(const SimParams& p, uint32_t n);
@@ -74,37 +82,6 @@ inline constexpr double kMinSin2 = 1e-24;
 // product in both shaders finite for any valid qs, dt and N.
 inline constexpr double kAccelCapSteps = 1e7;
 double acceleration_cap(const SimParams& p);
-
-// ---- Degenerate starts (docs/numerics.md) ----
-// Pairs closer than this (chord, rad) count as coincident; a start whose points all lie
-// within this of one great circle (N >= 4) counts as planar.
-inline constexpr double kStartResolution = 1e-6;
-
-struct StartReport {
-  uint32_t close_points = 0;  // points that had a neighbour closer than kStartResolution
-  bool great_circle = false;  // N >= 4 and all points within kStartResolution of a great circle
-  uint32_t jittered = 0;      // points moved (all of them for a great circle)
-  uint32_t rounds = 0;        // jitter rounds run (0: start used as given)
-  double jitter = 0.0;        // radius of the tangent offset, rad
-  bool changed() const { return rounds > 0; }
-};
-
-// The start both engines simulate: the given points (renormalised only if |x|^2 is off 1 by
-// more than 1e-6, so float32 inputs pass bit for bit), unless the start is degenerate.
-// Coincident points (chord < kStartResolution, including exact duplicates, which the force
-// cannot separate: x_j x x_i = 0) are each moved by a deterministic pseudo-random tangent
-// offset of radius start_jitter(N); if the points all lie on one great circle (N >= 4, an
-// equilibrium the dynamics cannot leave) every point is. The offsets depend only on the
-// point index and the round, so the same start always gives the same bits. Re-checked after
-// each round (at most 4). Throws std::invalid_argument for N < 2, a non-finite coordinate or
-// a zero vector, and std::runtime_error if 4 rounds leave the start degenerate.
-Points prepare_start(const Points& start, StartReport* report = nullptr);
-// max(1e-4, 10 * kStartResolution * sqrt(N)) rad: far above float32 resolution, and wide
-// enough that N points jittered from one spot are rarely closer than kStartResolution.
-double start_jitter(uint32_t n);
-// One line for logs, e.g. "start: 12 coincident points; 12 points jittered by up to
-// 1.0e-04 rad (1 round)".
-std::string describe(const StartReport& r);
 
 enum class StopReason { IterationLimit, Converged };
 std::string_view stop_reason_name(StopReason r);

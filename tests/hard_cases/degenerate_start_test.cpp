@@ -12,6 +12,7 @@
 #include "sets/basic_sets.h"
 #include "simulation/cpu_twin.h"
 #include "simulation/gpu_simulation.h"
+#include "simulation/start.h"
 #include "support/vulkan_test.h"
 
 namespace sbn {

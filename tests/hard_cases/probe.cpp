@@ -25,6 +25,7 @@
 #include "sets/basic_sets.h"
 #include "simulation/cpu_twin.h"
 #include "simulation/gpu_simulation.h"
+#include "simulation/simulation.h"
 
 using namespace sbn;
 
@@ -37,6 +38,11 @@ const Device& device() {
     g_device = std::make_unique<Device>(*g_instance);
   }
   return *g_device;
+}
+// The engine named on the command line ("gpu" or "cpu").
+std::unique_ptr<Simulation> simulation(const std::string& engine, const SimParams& p, const Points& start) {
+  Engine e = parse_engine(engine);
+  return make_simulation(e, e == Engine::Gpu ? &device() : nullptr, p, start);
 }
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
@@ -59,22 +65,13 @@ int tiny(int argc, char** argv) {
         SimParams p;
         p.qs = qs;
         if (qs < 0) {
-          p.qs = qs == kOld ? 10.0 * std::pow(1024.0 / n, 0.625) : -qs;
+          p.qs = qs == kOld ? large_n_qs(n) : -qs;
           p.antipode_radius = 0.0;
         }
         p.tolerance = tol;
-        p.max_iterations = iters;
-        RunResult r;
-        Points x;
-        if (engine == "gpu") {
-          GpuSimulation sim(device(), p, random_points(n, seed));
-          r = sim.run(iters);
-          x = sim.positions();
-        } else {
-          CpuSimulation sim(p, random_points(n, seed));
-          r = sim.run(iters);
-          x = sim.positions();
-        }
+        auto sim = simulation(engine, p, random_points(n, seed));
+        RunResult r = sim->run(iters);
+        Points x = sim->positions();
         double e = hard::dot_error(x);
         if (e > 1e-2) ++wrong; else worst = std::max(worst, e);
         worst_step = std::max(worst_step, r.last_max_step);
@@ -88,7 +85,7 @@ int tiny(int argc, char** argv) {
       }
       std::printf("%s qs=%-8g%s N=%-2u other minimum %2u/%d, else worst dot error %.2e  converged %d/%d  max iterations %u  worst last step %.2e  (%.2fs)\n",
                   engine.c_str(),
-                  qs > 0 ? qs : qs == kOld ? 10.0 * std::pow(1024.0 / n, 0.625) : qs < 0 ? -qs : default_qs(n, Law::InverseSquare),
+                  qs > 0 ? qs : qs == kOld ? large_n_qs(n) : qs < 0 ? -qs : default_qs(n, Law::InverseSquare),
                   qs < 0 ? " (no rounding)" : "", n, wrong, seeds, worst, conv, seeds, max_it,
                   worst_step, now() - t0);
     }
@@ -106,13 +103,10 @@ int evolve(int argc, char** argv) {
   p.qs = qs;
   p.dt = dt;
   p.tolerance = 0;
-  std::unique_ptr<GpuSimulation> g;
-  std::unique_ptr<CpuSimulation> c;
-  if (engine == "gpu") g = std::make_unique<GpuSimulation>(device(), p, random_points(n, seed));
-  else c = std::make_unique<CpuSimulation>(p, random_points(n, seed));
+  auto sim = simulation(engine, p, random_points(n, seed));
   for (uint32_t it = 0; it < iters; it += every) {
-    RunResult r = g ? g->run(every) : c->run(every);
-    Points x = g ? g->positions() : c->positions();
+    RunResult r = sim->run(every);
+    Points x = sim->positions();
     std::printf("%7u dot error %.3e last step %.3e 1/theta energy %.12f\n", it + every, hard::dot_error(x),
                 r.last_max_step, hard::inverse_theta_energy(x));
   }
@@ -132,19 +126,10 @@ int small(int argc, char** argv) {
     for (int seed = 1; seed <= seeds; ++seed) {
       SimParams p;
       p.tolerance = tol;
-      double q = default_qs(n, p.law);
-      p.antipode_radius = radius == -2.0 ? std::clamp(q * q * 1e-6, 1e-5, 1e-2) : radius;
-      RunResult r;
-      Points x;
-      if (engine == "gpu") {
-        GpuSimulation sim(device(), p, random_points(n, seed));
-        r = sim.run(iters);
-        x = sim.positions();
-      } else {
-        CpuSimulation sim(p, random_points(n, seed));
-        r = sim.run(iters);
-        x = sim.positions();
-      }
+      p.antipode_radius = radius == -2.0 ? rounded_antipode_radius(default_qs(n, p.law), p.dt) : radius;
+      auto sim = simulation(engine, p, random_points(n, seed));
+      RunResult r = sim->run(iters);
+      Points x = sim->positions();
       double u = hard::inverse_theta_energy(x), e4 = energy(x);
       e4min = std::min(e4min, e4), e4max = std::max(e4max, e4);
       emin = std::min(emin, u), emax = std::max(emax, u), step = std::max(step, r.last_max_step);
@@ -183,14 +168,11 @@ int drift(int argc, char** argv) {
   p.law = law;
   p.tolerance = 0.0;
   p.antipode_radius = argc > 8 ? std::atof(argv[8]) : -1.0;
-  std::unique_ptr<GpuSimulation> g;
-  std::unique_ptr<CpuSimulation> c;
-  if (engine == "gpu") g = std::make_unique<GpuSimulation>(device(), p, random_points(n, seed));
-  else c = std::make_unique<CpuSimulation>(p, random_points(n, seed));
+  auto sim = simulation(engine, p, random_points(n, seed));
   double t0 = now(), e_first = 0, e_max_after = 0, e_min_after = INFINITY;
   for (uint32_t it = every; it <= iters; it += every) {
-    RunResult r = g ? g->run(every) : c->run(every);
-    Points x = g ? g->positions() : c->positions();
+    RunResult r = sim->run(every);
+    Points x = sim->positions();
     double worst_norm = 0;
     hard::all_finite_unit(x, 1.0, &worst_norm);
     double e = energy(x);

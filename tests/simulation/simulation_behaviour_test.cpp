@@ -3,10 +3,13 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 #include "metrics/energy.h"
 #include "sets/basic_sets.h"
+#include "simulation/cpu_twin.h"
 #include "simulation/gpu_simulation.h"
+#include "simulation/simulation.h"
 #include "support/vulkan_test.h"
 
 namespace sbn {
@@ -16,10 +19,9 @@ class Simulation : public test::VulkanTest {};
 
 Points run_default(const Device& device, uint32_t n, uint64_t seed, RunResult* result = nullptr) {
   SimParams p;
-  p.max_iterations = 4000;
   p.tolerance = 1e-6;
   GpuSimulation sim(device, p, random_points(n, seed));
-  RunResult r = sim.run(p.max_iterations);
+  RunResult r = sim.run(4000);
   if (result) *result = r;
   return sim.positions();
 }
@@ -28,6 +30,40 @@ TEST_F(Simulation, LavapipeRefusesNWhereItsLoopLimitWouldCutTheSumShort) {
   if (!device().is_lavapipe()) GTEST_SKIP() << "lavapipe only";
   EXPECT_THROW(GpuSimulation(device(), SimParams{}, random_points(63001, 1)), std::invalid_argument);
   EXPECT_NO_THROW(GpuSimulation(device(), SimParams{}, random_points(4096, 1)));
+}
+
+// make_simulation() is only a switch: each engine gives the bits its own class gives, and
+// both refuse bad parameters and starts the same way (before any device buffer exists).
+TEST_F(Simulation, FactoryBuildsEachEngineAndBothRefuseBadInput) {
+  EXPECT_EQ(parse_engine("gpu"), Engine::Gpu);
+  EXPECT_EQ(parse_engine("cpu"), Engine::Cpu);
+  EXPECT_THROW(parse_engine("tpu"), std::invalid_argument);
+  SimParams p;
+  p.tolerance = 0.0;
+  const Points start = random_points(50, 4);
+  GpuSimulation gpu(device(), p, start);
+  CpuSimulation cpu(p, start);
+  gpu.run(30);
+  cpu.run(30);
+  auto made_gpu = make_simulation(Engine::Gpu, &device(), p, start);
+  auto made_cpu = make_simulation(Engine::Cpu, nullptr, p, start);
+  made_gpu->run(30);
+  made_cpu->run(30);
+  Points a = gpu.positions(), b = made_gpu->positions(), c = cpu.positions(), d = made_cpu->positions();
+  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])));
+  EXPECT_EQ(0, std::memcmp(c.data(), d.data(), c.size() * sizeof(c[0])));
+  EXPECT_EQ(made_gpu->engine_name(), device().name());
+  EXPECT_EQ(made_cpu->qs(), default_qs(50, p.law));
+  EXPECT_THROW(make_simulation(Engine::Gpu, nullptr, p, start), std::invalid_argument);
+  SimParams bad = p;
+  bad.max_step = 2 * kMaxStep;
+  Points nan_start = start;
+  nan_start[7].y = NAN;
+  for (Engine e : {Engine::Gpu, Engine::Cpu}) {
+    EXPECT_THROW(make_simulation(e, &device(), bad, start), std::invalid_argument);
+    EXPECT_THROW(make_simulation(e, &device(), p, nan_start), std::invalid_argument);
+    EXPECT_THROW(make_simulation(e, &device(), p, Points{{0, 0, 1}}), std::invalid_argument);
+  }
 }
 
 TEST_F(Simulation, FibonacciEnergyMatchesThePaper) {

@@ -54,13 +54,13 @@ class TwinRun : public test::VulkanTest {};
 TEST_F(TwinRun, FullRunReachesTheSameEnergy) {
   for (uint32_t n : {64u, 256u}) {
     SimParams params;  // defaults, converge or 4000 iterations
-    params.max_iterations = 4000;
     params.tolerance = 1e-6;
+    const uint32_t iterations = 4000;
     Points start = random_points(n, 3);
     GpuSimulation gpu(device(), params, start);
-    gpu.run(params.max_iterations);
+    gpu.run(iterations);
     CpuSimulation cpu(params, start);
-    cpu.run(params.max_iterations);
+    cpu.run(iterations);
     double eg = energy(gpu.positions()), ec = energy(cpu.positions());
     std::printf("[ measure ] N=%u energy gpu %.6e cpu twin %.6e relative difference %.2e\n", n, eg, ec,
                 std::abs(eg - ec) / ec);
