@@ -34,60 +34,16 @@ set_source_files_properties(native_kernel_avx2.cpp PROPERTIES
   COMPILE_OPTIONS "${_avx2_opts}"
   COMPILE_DEFINITIONS "SBN_VARIANT=kNativeAvx2;SBN_VARIANT_NAME=\"native AVX2\";SBN_VARIANT_FLAGS=\"${_flags} ${_avx2_flags}\"")
 
-add_executable(sbn-speed sbn_speed.cpp)
+add_executable(sbn-speed sbn_speed.cpp native_agreement.cpp)
 target_compile_options(sbn-speed PRIVATE ${SBN_NATIVE_FLAGS})
 target_link_libraries(sbn-speed PRIVATE sbn_bench_native sbn_cli sbn_simulation sbn_sets sbn_util OpenMP::OpenMP_CXX)
 
-# sbn-speed-proto: prototype variants of the all-pairs shader (bench/proto/), compiled here
-# only, to measure shader ideas without touching shaders/ (docs/speed.md).
-set(SBN_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/proto)
-file(MAKE_DIRECTORY ${SBN_PROTO_OUT})
-set(SBN_PROTO_HEADERS)
-function(sbn_bench_shader source var)
-  set(in ${CMAKE_CURRENT_SOURCE_DIR}/proto/${source})
-  set(out ${SBN_PROTO_OUT}/${var}.h)
-  add_custom_command(
-    OUTPUT ${out}
-    COMMAND Vulkan::glslangValidator -V --target-env vulkan1.2 --quiet -I${CMAKE_CURRENT_SOURCE_DIR}/proto
-            ${ARGN} --vn ${var} --depfile ${out}.d -o ${out} ${in}
-    DEPENDS ${in}
-    DEPFILE ${out}.d
-    COMMENT "glslang bench/proto/${source} ${ARGN}"
-    VERBATIM)
-  set(SBN_PROTO_HEADERS ${SBN_PROTO_HEADERS} ${out} PARENT_SCOPE)
-endfunction()
-sbn_bench_shader(move.comp proto_move_spv)
-sbn_bench_shader(accel_base.comp proto_base_spv)
-sbn_bench_shader(accel_proto.comp proto_v0_spv -DVARIANT=0 -DMAX_TARGETS_VALUE=16)
-sbn_bench_shader(accel_proto.comp proto_v1_spv -DVARIANT=1 -DMAX_TARGETS_VALUE=16)
-sbn_bench_shader(accel_proto.comp proto_v2_spv -DVARIANT=2 -DMAX_TARGETS_VALUE=16)
-sbn_bench_shader(accel_proto.comp proto_v3_spv -DVARIANT=3 -DMAX_TARGETS_VALUE=16)
-sbn_bench_shader(accel_proto.comp proto_v0f_spv -DVARIANT=0 -DMAX_TARGETS_VALUE=16 -DFAST_MINMAX=1)
-sbn_bench_shader(accel_proto.comp proto_v3f_spv -DVARIANT=3 -DMAX_TARGETS_VALUE=16 -DFAST_MINMAX=1)
-sbn_bench_shader(accel_proto.comp proto_v4_spv -DVARIANT=4 -DMAX_TARGETS_VALUE=16)
-sbn_bench_shader(accel_proto.comp proto_v5_spv -DVARIANT=5 -DMAX_TARGETS_VALUE=16)
-sbn_bench_shader(accel_proto.comp proto_v5f_spv -DVARIANT=5 -DMAX_TARGETS_VALUE=16 -DFAST_MINMAX=1)
-set(SBN_PROTO_ALL ${SBN_PROTO_OUT}/bench_proto_spv.h)
-set(SBN_PROTO_INCLUDES "#pragma once\n#include <cstdint>\n")
-foreach(h ${SBN_PROTO_HEADERS})
-  get_filename_component(name ${h} NAME)
-  string(APPEND SBN_PROTO_INCLUDES "#include \"${name}\"\n")
-endforeach()
-file(CONFIGURE OUTPUT ${SBN_PROTO_ALL} CONTENT "${SBN_PROTO_INCLUDES}")
-add_custom_target(sbn_bench_proto_shaders DEPENDS ${SBN_PROTO_HEADERS})
-
-add_executable(sbn-speed-proto sbn_speed_proto.cpp)
-add_dependencies(sbn-speed-proto sbn_bench_proto_shaders)
-target_include_directories(sbn-speed-proto PRIVATE ${SBN_PROTO_OUT})
-target_compile_options(sbn-speed-proto PRIVATE ${SBN_NATIVE_FLAGS})
-target_link_libraries(sbn-speed-proto PRIVATE sbn_bench_native sbn_cli sbn_simulation sbn_sets OpenMP::OpenMP_CXX)
-
-# Smoke tests (lavapipe, validation on): both tools run end to end at a tiny N, the native
-# loop agrees with the twin (exit code 1 otherwise) and every shader variant validates.
+# Smoke test (lavapipe, validation on): the tool runs end to end at a tiny N, and each native
+# variant agrees with the device to the bit and with the twin (exit code 1 otherwise).
+# The shader prototypes that sbn-speed-proto ran are archived, not built (archive/359ac55/).
 add_test(NAME sbn_speed_smoke COMMAND sbn-speed --sizes 64,128 --curve 64,128 --reps 1 --target-ms 1 --retries 0
          --native-variants)
-add_test(NAME sbn_speed_proto_smoke COMMAND sbn-speed-proto --sizes 96 --reps 1 --target-ms 1 --retries 0)
-set_tests_properties(sbn_speed_smoke sbn_speed_proto_smoke PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
+set_tests_properties(sbn_speed_smoke PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
 
 # sbn-accuracy-cost: energy against iterations and seconds, device float32 vs CPU double
 # (docs/accuracy-cost.md, made by bench/accuracy_cost_report.sh).
@@ -96,6 +52,8 @@ target_link_libraries(sbn-accuracy-cost PRIVATE sbn_cli sbn_simulation sbn_metri
 add_test(NAME sbn_accuracy_cost_smoke COMMAND sbn-accuracy-cost --sizes 48 --max-iterations 50)
 set_tests_properties(sbn_accuracy_cost_smoke PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
 
-# The rendering statistics (bench/render_study.sh, docs/rendering-study.md).
-add_executable(sbn-render-study render_study.cpp)
-target_link_libraries(sbn-render-study PRIVATE sbn_render sbn_cli)
+# The rendering statistics (bench/render_study.sh, docs/rendering-study.md); needs the renderer.
+if(SBN_BUILD_RENDER)
+  add_executable(sbn-render-study render_study.cpp)
+  target_link_libraries(sbn-render-study PRIVATE sbn_render sbn_cli)
+endif()

@@ -5,7 +5,7 @@
 namespace sbn::bench {
 
 void native_init(NativeState& s, const NativeKernel& k, const std::vector<float>& xyz, uint32_t law, float dt,
-                 float max_step, float damping, float qs2, float cap) {
+                 float max_step, float damping, float qs2, float cap, float antipode) {
   const uint32_t n = uint32_t(xyz.size() / 3);
   s.n = n;
   s.law = law;
@@ -14,6 +14,7 @@ void native_init(NativeState& s, const NativeKernel& k, const std::vector<float>
   s.damping = damping;
   s.qs2 = qs2;
   s.cap = cap;
+  s.antipode = law == uint32_t(Law::InverseSquare) ? antipode : 0.0f;  // ROUND_ANTIPODE
   for (auto* v : {&s.x, &s.y, &s.z, &s.vx, &s.vy, &s.vz, &s.ax, &s.ay, &s.az, &s.nx, &s.ny, &s.nz})
     v->assign(n, 0.0f);
   for (uint32_t i = 0; i < n; ++i) {
@@ -25,9 +26,9 @@ void native_init(NativeState& s, const NativeKernel& k, const std::vector<float>
 }
 
 void native_init(NativeState& s, const NativeKernel& k, const std::vector<float>& xyz, const SimParams& p,
-                 double qs) {
+                 double qs, double antipode) {
   native_init(s, k, xyz, uint32_t(p.law), float(p.dt), float(p.max_step), float(p.damping), float(qs * qs),
-              float(std::min(acceleration_cap(p), 1e30)));
+              float(std::min(acceleration_cap(p), 1e30)), float(antipode));
 }
 
 }  // namespace sbn::bench

@@ -6,13 +6,17 @@
 // The arithmetic is shaders/accel.comp's and shaders/move.comp's, operation for operation,
 // in float32, with no fused multiply-add (the project builds with -ffp-contract=off and
 // lavapipe does not fuse either):
-//   d = x_j - x_i, c = cross(d, x_i), s2 = dot(c, c), s = sqrt(s2), cos = dot(x_i, x_j);
-//   inverse square: theta = max(own atan2 (A&S 4.4.49), 1e-6), w/s = 1 / (theta * theta * s);
-//   cosine: w/s = max(cos, 0) / s; cosine-all: w/s = cos / s; 0 where s2 == 0;
+//   dv = x_j - x_i, c = cross(dv, x_i), s2 = dot(c, c), s = sqrt(s2), cos = dot(x_i, x_j);
+//   inverse square: theta = own atan2 (A&S 4.4.49), no floor; s_far = max(s, -cos * antipode)
+//     when the antipode rounding is on (ROUND_ANTIPODE), else s; w/s = 1 / (theta * theta * s_far);
+//   cosine: w/s = max(cos, 0) / s; cosine-all: w/s = cos / s; chord: w/s = 1 / sqrt(dot(dv, dv));
+//   0 where s2 <= MIN_S2 (1e-24, kMinSin2);
 //   32 terms per partial sum, partial sums added with Kahan compensation;
+//   |total| = m * length(total / m), m the largest |component| (0 if m = 0);
 //   a = (|total| * qs2 > cap ? cap / |total| : qs2) * total.
 // Each SIMD lane is one target i and adds its j terms in the shader's order, so a lane
-// computes what one shader invocation computes.
+// computes what one shader invocation computes. sbn-speed checks this to the bit against the
+// device on inputs that reach every branch (docs/speed.md).
 #include <cstdint>
 
 #include "native_kernel.h"
@@ -24,8 +28,8 @@
 namespace sbn::bench {
 namespace {
 
-constexpr uint32_t kBlock = 32;       // accel.comp's BLOCK
-constexpr float kMinTheta = 1e-6f;    // accel.comp's MIN_THETA (kMinTheta in params.h)
+constexpr uint32_t kBlock = 32;  // accel.comp's BLOCK
+constexpr float kMinS2 = float(kMinSin2);  // accel.comp's MIN_S2
 #ifndef SBN_TILE
 #define SBN_TILE 32
 #endif
@@ -48,25 +52,30 @@ inline float angle_between(float s, float c) {
   return c < 0.0f ? 3.1415926536f - r : r;
 }
 
-template <uint32_t LAW>
-inline float weight_over_sin(float s2, float cosv) {
+// accel.comp's weight_over_sin; ROUND is ROUND_ANTIPODE (inverse square only).
+template <uint32_t LAW, bool ROUND>
+inline float weight_over_sin(float s2, float cosv, float chord2, float antipode) {
   float s = fsqrt_(s2);
   float w_over_s;
   if constexpr (LAW == 0u) {
-    float theta = fmax_(angle_between(s, cosv), kMinTheta);
-    w_over_s = 1.0f / (theta * theta * s);
+    float theta = angle_between(s, cosv);
+    float s_far = ROUND ? fmax_(s, -cosv * antipode) : s;
+    w_over_s = 1.0f / (theta * theta * s_far);
   } else if constexpr (LAW == 1u) {
     w_over_s = fmax_(cosv, 0.0f) / s;
+  } else if constexpr (LAW == 3u) {
+    w_over_s = 1.0f / fsqrt_(chord2);  // inversesqrt: on lavapipe exactly 1 / sqrt
   } else {
     w_over_s = cosv / s;
   }
-  return s2 > 0.0f ? w_over_s : 0.0f;
+  return s2 > kMinS2 ? w_over_s : 0.0f;
 }
 
 // Targets i0 .. i0 + kTile - 1 (clamped to n - 1 like the shader, stored only when < n).
-template <uint32_t LAW>
+template <uint32_t LAW, bool ROUND>
 void accel_tile(const float* __restrict x, const float* __restrict y, const float* __restrict z, uint32_t n,
-                uint32_t i0, float qs2, float cap, float* __restrict ax, float* __restrict ay, float* __restrict az) {
+                uint32_t i0, float qs2, float cap, float antipode, float* __restrict ax, float* __restrict ay,
+                float* __restrict az) {
   alignas(64) float xi[kTile], yi[kTile], zi[kTile];
   alignas(64) float tx[kTile], ty[kTile], tz[kTile], cx[kTile], cy[kTile], cz[kTile];
   for (int t = 0; t < kTile; ++t) {
@@ -92,7 +101,8 @@ void accel_tile(const float* __restrict x, const float* __restrict y, const floa
         const float ccz = dx * yi[t] - dy * xi[t];
         const float s2 = ccx * ccx + ccy * ccy + ccz * ccz;
         const float cosv = xi[t] * xj + yi[t] * yj + zi[t] * zj;
-        const float w = weight_over_sin<LAW>(s2, cosv);
+        const float chord2 = LAW == 3u ? dx * dx + dy * dy + dz * dz : 1.0f;
+        const float w = weight_over_sin<LAW, ROUND>(s2, cosv, chord2, antipode);
         px[t] += ccx * w;
         py[t] += ccy * w;
         pz[t] += ccz * w;
@@ -115,7 +125,13 @@ void accel_tile(const float* __restrict x, const float* __restrict y, const floa
   for (int t = 0; t < kTile; ++t) {
     uint32_t i = i0 + uint32_t(t);
     if (i >= n) break;
-    float len = fsqrt_(tx[t] * tx[t] + ty[t] * ty[t] + tz[t] * tz[t]);
+    // No overflow in the squares, as the shader.
+    float m = fmax_(fmax_(fabs_(tx[t]), fabs_(ty[t])), fabs_(tz[t]));
+    float len = 0.0f;
+    if (m > 0.0f) {
+      float ux = tx[t] / m, uy = ty[t] / m, uz = tz[t] / m;
+      len = m * fsqrt_(ux * ux + uy * uy + uz * uz);
+    }
     float f = len * qs2 > cap ? cap / len : qs2;
     ax[i] = f * tx[t];
     ay[i] = f * ty[t];
@@ -123,20 +139,25 @@ void accel_tile(const float* __restrict x, const float* __restrict y, const floa
   }
 }
 
-template <uint32_t LAW>
+template <uint32_t LAW, bool ROUND = false>
 void accelerate_law(const NativeState& s, float* ax, float* ay, float* az) {
   const long tiles = long((s.n + kTile - 1) / kTile);
   // Dynamic: like lavapipe handing workgroups to its threads, and robust when another
   // process takes a core for a while (a static split then waits for the slow thread).
 #pragma omp parallel for schedule(dynamic, 1)
   for (long k = 0; k < tiles; ++k)
-    accel_tile<LAW>(s.x.data(), s.y.data(), s.z.data(), s.n, uint32_t(k) * kTile, s.qs2, s.cap, ax, ay, az);
+    accel_tile<LAW, ROUND>(s.x.data(), s.y.data(), s.z.data(), s.n, uint32_t(k) * kTile, s.qs2, s.cap, s.antipode, ax,
+                           ay, az);
 }
 
 void accelerate(const NativeState& s, float* ax, float* ay, float* az) {
   switch (s.law) {
-    case 0: accelerate_law<0>(s, ax, ay, az); break;
+    case 0:
+      if (s.antipode > 0.0f) accelerate_law<0, true>(s, ax, ay, az);
+      else accelerate_law<0>(s, ax, ay, az);
+      break;
     case 1: accelerate_law<1>(s, ax, ay, az); break;
+    case 3: accelerate_law<3>(s, ax, ay, az); break;
     default: accelerate_law<2>(s, ax, ay, az); break;
   }
 }

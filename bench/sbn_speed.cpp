@@ -1,6 +1,7 @@
 // sbn-speed: times one simulation iteration (move + all-pairs acceleration + velocity update)
 // on a Vulkan device through GpuSimulation, and the same float32 arithmetic as native C++
-// (bench/native_kernel.cpp), interleaved so that machine noise hits both. See docs/speed.md.
+// (bench/native_kernel.cpp, checked to the bit first: native_agreement.h), interleaved so
+// that machine noise hits both. See docs/speed.md.
 #include <omp.h>
 
 #include <algorithm>
@@ -17,6 +18,7 @@
 #include "cli/args.h"
 #include "cli/device_options.h"
 #include "interference.h"
+#include "native_agreement.h"
 #include "native_kernel.h"
 #include "sets/basic_sets.h"
 #include "simulation/cpu_twin.h"
@@ -35,7 +37,9 @@ const char* kHelp =
     "Times one simulation iteration (move + all-pairs acceleration + velocity update) on the\n"
     "Vulkan device (GpuSimulation, timestamp queries) and in a native C++ loop of the same\n"
     "float32 arithmetic (SoA, omp simd over targets, OpenMP over all cores), for the\n"
-    "inverse-square and cosine laws, then the cost curve of the default law over N.\n"
+    "inverse-square and cosine laws, then the cost curve of the default law over N. First\n"
+    "checks the native loop against the device bit for bit, on starts that reach every\n"
+    "branch of the shaders; exits 1 if any float differs.\n"
     "\n"
     "  --sizes LIST         N of the main table (default 1024,4096,16384)\n"
     "  --curve LIST         N of the cost curve (default 256,512,1024,2048,4096,8192,16384;\n"
@@ -102,8 +106,8 @@ SimParams params_for(Law law) {
   return p;
 }
 
-void native_setup(NativeState& s, const NativeKernel& k, const Points& start, Law law, double qs) {
-  native_init(s, k, to_float_xyz(start), params_for(law), qs);
+void native_setup(NativeState& s, const NativeKernel& k, const Points& start, Law law, double qs, double antipode) {
+  native_init(s, k, to_float_xyz(start), params_for(law), qs, antipode);
 }
 
 double time_native(NativeState& s, const NativeKernel& k, uint32_t iters) {
@@ -142,7 +146,7 @@ Row measure(const Device& device, uint32_t n, Law law, int reps, double target_s
   std::vector<NativeState> states(kernels.size());
   std::vector<uint32_t> native_iters(kernels.size());
   for (size_t v = 0; v < kernels.size(); ++v) {
-    native_setup(states[v], *kernels[v], gpu_start, law, gpu.qs());
+    native_setup(states[v], *kernels[v], gpu_start, law, gpu.qs(), gpu.antipode());
     time_native(states[v], *kernels[v], 1);  // warm-up (threads, pages)
     double c1 = std::min(time_native(states[v], *kernels[v], 1), time_native(states[v], *kernels[v], 1));
     native_iters[v] = iterations_for(c1, target_s);
@@ -209,10 +213,11 @@ TwinCheck twin_check(const Device& device, uint32_t n, Law law) {
   GpuSimulation gpu(device, params_for(law), random_points(n, 1));
   Points f = gpu.positions();  // the float32 positions the device holds
   NativeState s;
-  native_init(s, kNativeMarchNative, to_float_xyz(f), params_for(law), gpu.qs());
+  native_init(s, kNativeMarchNative, to_float_xyz(f), params_for(law), gpu.qs(), gpu.antipode());
   std::vector<glm::dvec3> native(n);
   for (uint32_t i = 0; i < n; ++i) native[i] = glm::dvec3(s.ax[i], s.ay[i], s.az[i]);
-  std::vector<glm::dvec3> twin = cpu_accelerations(f, law, gpu.qs(), acceleration_cap(params_for(law)));
+  std::vector<glm::dvec3> twin =
+      cpu_accelerations(f, law, gpu.qs(), acceleration_cap(params_for(law)), gpu.antipode());
   std::vector<glm::dvec3> vulkan = gpu.accelerations();
   return {law, rel_diff(native, twin), rel_diff(vulkan, twin), rel_diff(native, vulkan)};
 }
@@ -310,18 +315,59 @@ int speed(int argc, char** argv) {
        " repetitions, the two sides alternating, each repetition repeated (up to " + std::to_string(g_max_retries) +
        " times) while another process used the CPU; pairs/s counts N^2 pair evaluations\n\n");
 
-  // Same arithmetic? The native loop against the twin, at N = 1024.
-  emit("## Same arithmetic (N = 1024, initial accelerations, max |a - a_ref| / max |a_ref|)\n\n");
-  emit(std::string("| law | native vs twin | ") + vname + " vs twin | native vs " + vname + " |\n|---|---|---|---|\n");
+  // Same arithmetic? Bit for bit against the device, then against the twin at N = 1024.
+  std::vector<const NativeKernel*> checked = {&kNativeMarchNative};
+  if (variants) checked.insert(checked.end(), {&kNativeWidth512, &kNativeAvx2});
   bool agree = true;
+  for (const NativeKernel* k : checked) {
+    emit(std::string("## Same arithmetic, bit for bit: ") + k->name + " against " + vname + "\n\n");
+    emit("Initial accelerations, then positions and accelerations after the iterations; each start goes "
+         "through GpuSimulation (prepare_start) and the native loop gets the device's float32 positions. "
+         "Branch counts: pairs i != j with |c|^2 = 0 / 0 < |c|^2 <= MIN_S2 / the antipode rounding acting; "
+         "targets with a zero sum / |a| at the cap; first moves clamped to D / of length 0; first "
+         "velocities clamped to D/dt.\n\n");
+    emit("| start | law | N | it | pairs 0 | pairs tiny | pairs rounded | sum 0 | capped | move clamped | move 0 "
+         "| velocity clamped | floats | differing (max ulps) | scalar ref: floats | differing |\n"
+         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const AgreementRow& r : check_agreement(device, *k)) {
+      agree = agree && r.native.differing == 0 && r.scalar.differing == 0;
+      const BranchCensus& b = r.census;
+      char line[512];
+      std::snprintf(line, sizeof line,
+                    "| %s | %s | %u | %u | %llu | %llu | %llu | %u | %u | %u | %u | %u | %llu | %llu (%u) | %llu | %llu |\n",
+                    r.name.c_str(), std::string(law_name(Law(r.law))).c_str(), r.n, r.iterations,
+                    (unsigned long long)b.zero_pairs, (unsigned long long)b.tiny_pairs,
+                    (unsigned long long)b.rounded_pairs, b.zero_totals, b.capped, b.moves_clamped, b.moves_zero,
+                    b.velocities_clamped, (unsigned long long)r.native.floats,
+                    (unsigned long long)r.native.differing, r.native.max_ulps, (unsigned long long)r.scalar.floats,
+                    (unsigned long long)r.scalar.differing);
+      emit(line);
+    }
+    emit("\nStarts the device path never gets (prepare_start would jitter them): duplicates, pairs "
+         "1e-7..5e-7 rad apart; the kernel's initial accelerations against the scalar transcription.\n\n"
+         "| start | law | N | floats | differing (max ulps) |\n|---|---|---|---|---|\n");
+    for (const ScalarRow& r : check_raw_starts(*k)) {
+      agree = agree && r.scalar.differing == 0;
+      char line[256];
+      std::snprintf(line, sizeof line, "| %s | %s | %u | %llu | %llu (%u) |\n", r.name.c_str(),
+                    std::string(law_name(Law(r.law))).c_str(), r.n, (unsigned long long)r.scalar.floats,
+                    (unsigned long long)r.scalar.differing, r.scalar.max_ulps);
+      emit(line);
+    }
+    emit("\n");
+  }
+  emit(agree ? std::string("native agrees with ") + vname + " to the bit in every case.\n\n"
+             : std::string("MISMATCH: native differs from ") + vname + " (see 'differing').\n\n");
+
+  emit("## Against the double twin (N = 1024, initial accelerations, max |a - a_ref| / max |a_ref|)\n\n");
+  emit(std::string("| law | native vs twin | ") + vname + " vs twin | native vs " + vname + " |\n|---|---|---|---|\n");
   for (Law law : {Law::InverseSquare, Law::Cosine}) {
     TwinCheck c = twin_check(device, 1024, law);
     agree = agree && c.native_vs_twin < 1e-5;
     emit("| " + std::string(law_name(law)) + " | " + fmt("%.2g", c.native_vs_twin) + " | " +
          fmt("%.2g", c.vulkan_vs_twin) + " | " + fmt("%.2g", c.native_vs_vulkan) + " |\n");
   }
-  emit(agree ? "\nnative agrees with the twin to < 1e-5 (the same arithmetic).\n\n"
-             : "\nMISMATCH: native differs from the twin by >= 1e-5.\n\n");
+  emit("\n");
 
   // Main table.
   std::vector<Row> rows;
