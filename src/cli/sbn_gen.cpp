@@ -80,10 +80,7 @@ int gen(int argc, char** argv) {
   rule.plateau = args.number("plateau", rule.plateau, 0.0, 1.0);
   DescentSettings descent;
   descent.max_iterations = uint32_t(args.integer("descent-iterations", descent.max_iterations, 0, 100000000));
-  std::string engine_text = args.get("engine", "gpu");
-  if (engine_text != "gpu" && engine_text != "cpu")
-    throw UsageError("unknown --engine '" + engine_text + "' (gpu or cpu)");
-  const Engine engine = parse_engine(engine_text);
+  const Engine engine = parse_engine(args.get("engine", "gpu"));  // std::invalid_argument: exit 2
   if (args.has("qs") && !(p.qs > 0.0)) throw UsageError("--qs must be > 0");
   validate(p, n);
 

@@ -116,7 +116,7 @@ TEST_F(TinyN, FourPointsHaveASecondMinimumTheSquare) {
 // D per iteration. With the tiny-N defaults it converges.
 TEST_F(TinyN, OldDefaultsChatterAtTheClampNewOnesConverge) {
   SimParams old;
-  old.qs = 10.0 * std::pow(1024.0 / 6.0, 0.625);
+  old.qs = large_n_qs(6);
   old.antipode_radius = 0.0;
   old.tolerance = 1e-7;
   CpuSimulation a(old, random_points(6, 1));
