@@ -319,6 +319,11 @@ int speed(int argc, char** argv) {
   std::vector<const NativeKernel*> checked = {&kNativeMarchNative};
   if (variants) checked.insert(checked.end(), {&kNativeWidth512, &kNativeAvx2});
   bool agree = true;
+  // Bit identity is required where the driver's arithmetic is known (lavapipe: IEEE sqrt and
+  // division, no fusing). Another device's compiler may fuse or approximate, so there the
+  // tables only report the differences and the twin check below decides.
+  const bool need_bits = device.is_lavapipe();
+  bool bits = true, raw = true;
   for (const NativeKernel* k : checked) {
     emit(std::string("## Same arithmetic, bit for bit: ") + k->name + " against " + vname + "\n\n");
     emit("Initial accelerations, then positions and accelerations after the iterations; each start goes "
@@ -330,7 +335,7 @@ int speed(int argc, char** argv) {
          "| velocity clamped | floats | differing (max ulps) | scalar ref: floats | differing |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const AgreementRow& r : check_agreement(device, *k)) {
-      agree = agree && r.native.differing == 0 && r.scalar.differing == 0;
+      bits = bits && r.native.differing == 0 && r.scalar.differing == 0;
       const BranchCensus& b = r.census;
       char line[512];
       std::snprintf(line, sizeof line,
@@ -347,7 +352,7 @@ int speed(int argc, char** argv) {
          "1e-7..5e-7 rad apart; the kernel's initial accelerations against the scalar transcription.\n\n"
          "| start | law | N | floats | differing (max ulps) |\n|---|---|---|---|---|\n");
     for (const ScalarRow& r : check_raw_starts(*k)) {
-      agree = agree && r.scalar.differing == 0;
+      raw = raw && r.scalar.differing == 0;  // CPU against CPU: required everywhere
       char line[256];
       std::snprintf(line, sizeof line, "| %s | %s | %u | %llu | %llu (%u) |\n", r.name.c_str(),
                     std::string(law_name(Law(r.law))).c_str(), r.n, (unsigned long long)r.scalar.floats,
@@ -356,8 +361,11 @@ int speed(int argc, char** argv) {
     }
     emit("\n");
   }
-  emit(agree ? std::string("native agrees with ") + vname + " to the bit in every case.\n\n"
-             : std::string("MISMATCH: native differs from ") + vname + " (see 'differing').\n\n");
+  emit(bits ? std::string("native agrees with ") + vname + " to the bit in every case above.\n\n"
+            : std::string(need_bits ? "MISMATCH: " : "") + "native differs from " + vname + " (see 'differing')" +
+                  (need_bits ? "" : "; not required on this device") + ".\n\n");
+  if (!raw) emit("MISMATCH: the native kernel differs from the scalar transcription on the raw starts.\n\n");
+  agree = raw && (bits || !need_bits);
 
   emit("## Against the double twin (N = 1024, initial accelerations, max |a - a_ref| / max |a_ref|)\n\n");
   emit(std::string("| law | native vs twin | ") + vname + " vs twin | native vs " + vname + " |\n|---|---|---|---|\n");
