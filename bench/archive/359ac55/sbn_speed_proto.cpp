@@ -6,7 +6,6 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -94,7 +93,11 @@ uint32_t local_size_for(uint32_t items) {  // as GpuSimulation
   return local;
 }
 
-uint32_t bits_of(float f) { return std::bit_cast<uint32_t>(f); }
+uint32_t bits_of(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  return u;
+}
 
 // GpuSimulation's iteration with another accel shader.
 class ProtoSim {
@@ -108,8 +111,8 @@ class ProtoSim {
         vel_(device, 16ull * n_),
         acc_(device, 16ull * n_),
         steps_(device, 4ull * (kBatch + 1)),
-        move_(device, proto_move_spv, sizeof(proto_move_spv), 4, sizeof(Push), {{0, move_local_}}),
-        accel_(device, v.spv.code, v.spv.bytes, 4, sizeof(Push), {{0, accel_local_}, {1, uint32_t(law)}, {2, targets_}}),
+        move_(device, proto_move_spv, sizeof(proto_move_spv), 4, sizeof(Push), {move_local_}),
+        accel_(device, v.spv.code, v.spv.bytes, 4, sizeof(Push), {accel_local_, uint32_t(law), targets_}),
         cmd_(device),
         ts_(device, 2) {
     SimParams p;
@@ -194,6 +197,15 @@ double rel_diff(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>&
   return worst / scale;
 }
 
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
 int proto(int argc, char** argv) {
   std::set<std::string> options = {"sizes", "laws", "variants", "reps", "target-ms", "retries"};
   std::set<std::string> flags = {"help"};
@@ -205,13 +217,19 @@ int proto(int argc, char** argv) {
     return 0;
   }
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  std::vector<uint32_t> sizes = args.integer_list("sizes", "4096", 2, 1u << 20);
+  std::vector<uint32_t> sizes;
+  for (const std::string& s : split(args.get("sizes", "4096"))) {
+    char* end = nullptr;
+    unsigned long v = std::strtoul(s.c_str(), &end, 10);
+    if (*end != '\0' || v < 2 || v > (1u << 20)) throw UsageError("--sizes: bad size '" + s + "'");
+    sizes.push_back(uint32_t(v));
+  }
   std::vector<Law> laws;
-  for (const std::string& s : split_list(args.get("laws", "inverse-square,cosine"))) laws.push_back(parse_law(s));
+  for (const std::string& s : split(args.get("laws", "inverse-square,cosine"))) laws.push_back(parse_law(s));
   std::vector<Variant> variants;
   std::string wanted = args.get("variants", "");
   for (const Variant& v : all_variants()) {
-    auto names = split_list(wanted);
+    auto names = split(wanted);
     if (wanted.empty() || std::find(names.begin(), names.end(), v.name) != names.end()) variants.push_back(v);
   }
   if (variants.empty()) throw UsageError("--variants: no known variant named");
