@@ -15,14 +15,40 @@
 #include "metrics/prefix_energy.h"
 #include "sets/point_file.h"
 #include "simulation/progressive_build.h"
+#include "util/atomic_file.h"
 
 namespace {
+
+const char* kHelp =
+    "usage: sbn-progressive-methods [--n N | --input FILE [--order]] [options]\n"
+    "\n"
+    "Builds a progressive table (or descends / orders the points of FILE) and prints one CSV row:\n"
+    "label,N,seconds,worst_ratio,worst_k,median_ratio,worst_pow2_to_standalone,pow2_k,full_to_standalone\n"
+    "(ratios of each prefix's eq. 4 energy to 0.8936 k^-3/4, from k = 16; per power of two on stderr).\n"
+    "\n"
+    "  --n N               size to build (default 1024)       --seed S         (default 1)\n"
+    "  --power-of-two B    power-of-two share (default 0)     --full-set F     full-set share (default 0)\n"
+    "  --every W           weight of every prefix (default 1) --min-prefix K   (default 16)\n"
+    "  --iterations K      L-BFGS limit per descent (3000)    --stall REL      (default 1e-9)\n"
+    "  --reorder R         elimination reorders per level     --final P        final reorders of every level\n"
+    "  --growth G          level growth (default 2)           --movable L      only the last L levels move\n"
+    "  --candidates C      insertion candidates (default 8)   --only K,K,...   with --input: weight only these k\n"
+    "  --input FILE        start from these points ('x y z'); --iterations 1 only measures; --order orders\n"
+    "                      them by elimination first\n"
+    "  --standalone FILE   'n energy' lines: the standalone energies the ratios refer to\n"
+    "  --csv OUT           every prefix's energy and ratio   --out OUT        the points\n"
+    "  --label L           first CSV field\n";
 
 int run(int argc, char** argv) {
   sbn::Args args(argc, argv,
                  {"n", "seed", "candidates", "min-prefix", "every", "power-of-two", "full-set", "iterations", "stall", "out",
-                  "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label"}, {"order"});
-  uint32_t n = uint32_t(args.integer("n", 1024, 2, 65536));
+                  "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label"},
+                 {"order", "help"});
+  if (args.has("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  uint32_t n = uint32_t(args.integer("n", 1024, 16, 65536));
   sbn::ProgressiveOptions o;
   o.seed = uint64_t(args.integer("seed", 1, 0, 1 << 30));
   o.candidates = uint32_t(args.integer("candidates", 8, 1, 1000));
@@ -42,11 +68,11 @@ int run(int argc, char** argv) {
   if (args.has("input")) {
     pts = sbn::read_point_file(args.get("input", ""));
     if (args.has("order")) pts = sbn::order_by_elimination(pts);
-    if (o.descent.max_iterations > 1) {
-    std::vector<double> w = sbn::prefix_weights(pts.size(), o.weights);
+    if (o.descent.max_iterations > 1) {  // 1: measure the points as given
+      std::vector<double> w = sbn::prefix_weights(pts.size(), o.weights);
     if (args.has("only")) {
       std::fill(w.begin(), w.end(), 0.0);
-      for (const auto& k : sbn::split_list(args.get("only", ""))) w[std::stoul(k) - 1] = 1.0;
+      for (uint32_t k : args.integer_list("only", "", 1, uint32_t(pts.size()))) w[k - 1] = 1.0;
     }
     sbn::ProgressiveResult r = sbn::descend_progressive(pts, w, o.descent);
     std::fprintf(stderr, "descent: %.6f -> %.6f, %u iterations (%s)\n", r.objective_before, r.objective_after,
@@ -60,6 +86,7 @@ int run(int argc, char** argv) {
     seconds = b.seconds;
   }
   n = uint32_t(pts.size());
+  if (n < 16) throw sbn::UsageError("the report starts at k = 16: give at least 16 points");
   std::vector<double> e = sbn::prefix_energies(pts);
   double worst = 0;
   uint32_t worst_k = 0;
@@ -75,6 +102,7 @@ int run(int argc, char** argv) {
   std::map<uint32_t, double> standalone;
   if (args.has("standalone")) {
     std::ifstream in(args.get("standalone", ""));
+    if (!in) throw sbn::UsageError("--standalone: cannot read " + args.get("standalone", ""));
     uint32_t k;
     double ek;
     while (in >> k >> ek) standalone[k] = ek;
@@ -94,10 +122,7 @@ int run(int argc, char** argv) {
   // One CSV row: label,N,seconds,worst_ratio,worst_k,median_ratio,worst_pow2_to_standalone,its k,full_to_standalone
   std::printf("%s,%u,%.1f,%.5f,%u,%.5f,%.5f,%u,%.5f\n", args.get("label", "-").c_str(), n, seconds, worst, worst_k,
               sorted[sorted.size() / 2], worst_pow2, worst_pow2_k, full_rs);
-  if (args.has("csv")) {
-    FILE* f = std::fopen(args.get("csv", "").c_str(), "w");
-    if (f) std::fputs(csv.c_str(), f), std::fclose(f);
-  }
+  if (args.has("csv")) sbn::write_file_atomically(args.get("csv", ""), csv);
   if (args.has("out")) sbn::write_point_file(args.get("out", ""), pts);
   return 0;
 }
