@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "metrics/energy.h"
-#include "util/conjectured_optimum.h"
 #include "metrics/prefix_energy.h"
 #include "metrics/structure.h"
+#include "util/conjectured_optimum.h"
 
 namespace sbn {
 
@@ -78,8 +78,12 @@ ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
   nlohmann::json levels = nlohmann::json::array();
   auto ms = [](double sec) { return std::round(sec * 1000) / 1000; };
   for (const auto& l : b.levels)
-    levels.push_back({{"size", l.size}, {"iterations", l.iterations}, {"evaluations", l.evaluations}, {"stop", l.stop},
-                      {"objective_before", l.objective_before}, {"objective_after", l.objective_after},
+    levels.push_back({{"size", l.size},
+                      {"iterations", l.iterations},
+                      {"evaluations", l.evaluations},
+                      {"stop", l.stop},
+                      {"objective_before", l.objective_before},
+                      {"objective_after", l.objective_after},
                       {"seconds", ms(l.seconds)}});
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.tuning = {{"method", "hierarchical insertion + prefix-weighted eq. 4 descent"},

@@ -10,8 +10,8 @@
 #include "cli/device_options.h"
 #include "metrics/energy.h"
 #include "metrics/structure.h"
-#include "sets/basic_sets.h"
 #include "progressive_bake.h"
+#include "sets/basic_sets.h"
 #include "size_spec.h"
 #include "tables/manifest.h"
 #include "tables/sha256.h"
@@ -129,8 +129,10 @@ int bake(int argc, char** argv) {
     std::string cwd = std::filesystem::current_path().string() + "/",
                 real = std::filesystem::canonical(dir).string() + "/";
     if (cwd.rfind(real, 0) == 0)
-      std::fprintf(stderr, "sbn-bake: note: the working directory is inside --out %s, which each write replaces "
-                   "as a whole; 'cd %s' afterwards to see the new set\n", out.c_str(), real.c_str());
+      std::fprintf(stderr,
+                   "sbn-bake: note: the working directory is inside --out %s, which each write replaces "
+                   "as a whole; 'cd %s' afterwards to see the new set\n",
+                   out.c_str(), real.c_str());
   }
   nlohmann::json settings_json = {{"law", law_name(settings.law)},
                                   {"max_iterations", settings.max_iterations},
@@ -139,10 +141,11 @@ int bake(int argc, char** argv) {
                                   {"plateau", settings.plateau},
                                   {"candidates_first_start", settings.steps_per_start},
                                   {"seed", settings.seed},
-                                  {"descent", {{"method", "lbfgs-double"},
-                                               {"max_iterations", settings.descent.max_iterations},
-                                               {"energy_stall", settings.descent.energy_stall},
-                                               {"memory", settings.descent.memory}}},
+                                  {"descent",
+                                   {{"method", "lbfgs-double"},
+                                    {"max_iterations", settings.descent.max_iterations},
+                                    {"energy_stall", settings.descent.energy_stall},
+                                    {"memory", settings.descent.memory}}},
                                   {"device", device.name()},
                                   {"tool_version", kVersion}};
   const PrefixWeights& pw = progressive_options.weights;
@@ -151,13 +154,17 @@ int bake(int argc, char** argv) {
                                      {"growth", progressive_options.growth},
                                      {"candidates", progressive_options.candidates},
                                      {"reorder_passes", progressive_options.reorder_passes},
-                                     {"weights", {{"min_prefix", pw.min_prefix}, {"every_prefix", pw.every_prefix},
-                                                  {"power_of_two", pw.power_of_two}, {"full_set", pw.full_set}}},
+                                     {"weights",
+                                      {{"min_prefix", pw.min_prefix},
+                                       {"every_prefix", pw.every_prefix},
+                                       {"power_of_two", pw.power_of_two},
+                                       {"full_set", pw.full_set}}},
                                      {"seed", progressive_options.seed},
-                                     {"descent", {{"method", "lbfgs-double"},
-                                                  {"max_iterations", progressive_options.descent.max_iterations},
-                                                  {"objective_stall", progressive_options.descent.objective_stall},
-                                                  {"memory", progressive_options.descent.memory}}},
+                                     {"descent",
+                                      {{"method", "lbfgs-double"},
+                                       {"max_iterations", progressive_options.descent.max_iterations},
+                                       {"objective_stall", progressive_options.descent.objective_stall},
+                                       {"memory", progressive_options.descent.memory}}},
                                      {"tool_version", kVersion}};
 
   // Every table the directory holds now: kept unless re-baked below. A damaged one is
@@ -231,13 +238,17 @@ int bake(int argc, char** argv) {
       double fib = energy(fibonacci_points(n));
       work_done += cost(n);
       const nlohmann::json& pre = pb.tuning["prefixes"];
-      std::fprintf(stderr, "[%zu/%zu] N=%u progressive E=%.6e (optimum ratio %.5f; prefixes k >= %u: worst %.4f at k=%u, "
-                   "median %.4f) %.1fs\n", idx + 1, sizes.size(), n, pb.energy, pb.energy / conjectured_optimum(n),
+      std::fprintf(stderr,
+                   "[%zu/%zu] N=%u progressive E=%.6e (optimum ratio %.5f; prefixes k >= %u: worst %.4f at k=%u, "
+                   "median %.4f) %.1fs\n",
+                   idx + 1, sizes.size(), n, pb.energy, pb.energy / conjectured_optimum(n),
                    pre["from_k"].get<uint32_t>(), pre["worst_ratio_to_optimum"].get<double>(),
                    pre["worst_k"].get<uint32_t>(), pre["median_ratio_to_optimum"].get<double>(), pb.seconds);
       if (!(pb.energy < fib)) {
-        std::fprintf(stderr, "sbn-bake: N=%u: progressive energy %.6e is not below spherical Fibonacci's %.6e; not "
-                     "written\n", n, pb.energy, fib);
+        std::fprintf(stderr,
+                     "sbn-bake: N=%u: progressive energy %.6e is not below spherical Fibonacci's %.6e; not "
+                     "written\n",
+                     n, pb.energy, fib);
         ++failures;
         continue;
       }
@@ -278,8 +289,8 @@ int bake(int argc, char** argv) {
                  idx + 1, sizes.size(), n, r.best.qs, r.best.energy, fib, r.best.energy / conjectured_optimum(n),
                  r.seconds, left);
     if (!(r.best.energy < fib)) {
-      std::fprintf(stderr, "sbn-bake: N=%u: best energy %.6e is not below spherical Fibonacci's %.6e; not written\n",
-                   n, r.best.energy, fib);
+      std::fprintf(stderr, "sbn-bake: N=%u: best energy %.6e is not below spherical Fibonacci's %.6e; not written\n", n,
+                   r.best.energy, fib);
       ++failures;
       continue;
     }
@@ -297,13 +308,17 @@ int bake(int argc, char** argv) {
     b.table.energy = energy(unit);
     auto ms = [](double sec) { return std::round(sec * 1000) / 1000; };
     auto descent_json = [&](const DescentResult& d) {
-      return nlohmann::json{{"iterations", d.iterations}, {"evaluations", d.evaluations}, {"stop", d.stop},
-                            {"energy", d.energy_after}, {"gradient_rms", d.gradient_rms}, {"seconds", ms(d.seconds)}};
+      return nlohmann::json{{"iterations", d.iterations}, {"evaluations", d.evaluations},   {"stop", d.stop},
+                            {"energy", d.energy_after},   {"gradient_rms", d.gradient_rms}, {"seconds", ms(d.seconds)}};
     };
     nlohmann::json tried = nlohmann::json::array();
     for (const auto& c : r.tried) {
-      nlohmann::json t = {{"start", c.start}, {"qs", c.qs}, {"iterations", c.iterations}, {"stop", c.stop},
-                          {"dynamics_energy", c.dynamics_energy}, {"seconds", ms(c.seconds)}};
+      nlohmann::json t = {{"start", c.start},
+                          {"qs", c.qs},
+                          {"iterations", c.iterations},
+                          {"stop", c.stop},
+                          {"dynamics_energy", c.dynamics_energy},
+                          {"seconds", ms(c.seconds)}};
       if (c.descended) t["descent"] = descent_json(c.descent);
       tried.push_back(t);
     }
@@ -313,18 +328,22 @@ int bake(int argc, char** argv) {
     descent_stage.update(descent_json(best.descent));
     b.tuning = {{"settings", settings_json},
                 {"start", best.start},
-                {"stages", nlohmann::json::array(
-                               {{{"stage", "paper-dynamics"}, {"law", law_name(settings.law)}, {"qs", best.qs},
-                                 {"iterations", best.iterations}, {"stop", best.stop},
-                                 {"energy", best.dynamics_energy}, {"seconds", ms(best.seconds)}},
-                                descent_stage})},
+                {"stages", nlohmann::json::array({{{"stage", "paper-dynamics"},
+                                                   {"law", law_name(settings.law)},
+                                                   {"qs", best.qs},
+                                                   {"iterations", best.iterations},
+                                                   {"stop", best.stop},
+                                                   {"energy", best.dynamics_energy},
+                                                   {"seconds", ms(best.seconds)}},
+                                                  descent_stage})},
                 {"iterations", best.iterations},
-                {"structure", {{"spectral_roughness", st.roughness},
-                               {"roughness_judged", st.roughness_judged},
-                               {"neighbour_memory", st.memory},
-                               {"antipodal_fraction", st.antipodal},
-                               {"structured", st.structured},
-                               {"verdict", st.verdict}}},
+                {"structure",
+                 {{"spectral_roughness", st.roughness},
+                  {"roughness_judged", st.roughness_judged},
+                  {"neighbour_memory", st.memory},
+                  {"antipodal_fraction", st.antipodal},
+                  {"structured", st.structured},
+                  {"verdict", st.verdict}}},
                 {"seconds", ms(r.seconds)},
                 {"fibonacci_energy", fib},
                 {"candidates", tried}};

@@ -19,7 +19,8 @@ uint32_t parse_count(const std::string& text, const std::string& item) {
 }
 
 void check_point_count(uint32_t n, const std::string& text, const std::string& item) {
-  if (n < 2) throw std::invalid_argument("bad size '" + text + "' in '" + item + "': a point set needs at least 2 points");
+  if (n < 2)
+    throw std::invalid_argument("bad size '" + text + "' in '" + item + "': a point set needs at least 2 points");
 }
 
 }  // namespace

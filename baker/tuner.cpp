@@ -22,8 +22,8 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Stage 1: the paper's dynamics from one start, until converged, plateau or the limit.
-Candidate run_dynamics(const Device& device, const TuneSettings& s, const std::string& start_name,
-                       const Points& start, double qs, Points& out) {
+Candidate run_dynamics(const Device& device, const TuneSettings& s, const std::string& start_name, const Points& start,
+                       double qs, Points& out) {
   auto t0 = Clock::now();
   SimParams p;
   p.law = s.law;

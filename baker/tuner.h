@@ -16,13 +16,13 @@ namespace sbn {
 
 struct TuneSettings {
   Law law = Law::InverseSquare;
-  uint32_t max_iterations = 2000;    // stage 1, per candidate
-  double tolerance = 1e-6;           // rad; a candidate stops once no point moves more
+  uint32_t max_iterations = 2000;  // stage 1, per candidate
+  double tolerance = 1e-6;         // rad; a candidate stops once no point moves more
   // ... or once `check_every` more iterations lowered the energy by less than this (relative).
   uint32_t check_every = 200;
   double plateau = 1e-4;
-  uint32_t steps_per_start = 2;      // qs candidates on the first start (1 above N = 1024)
-  uint64_t seed = 1;                 // random starts use seeds seed, seed+1, ...
+  uint32_t steps_per_start = 2;  // qs candidates on the first start (1 above N = 1024)
+  uint64_t seed = 1;             // random starts use seeds seed, seed+1, ...
   // Stage 2: the descent of eq. 4, run on the best stage-1 set of every start.
   DescentSettings descent;
 };
@@ -31,15 +31,15 @@ struct TuneSettings {
 uint32_t random_starts(uint32_t n);
 
 struct Candidate {
-  std::string start;            // "random:SEED"
+  std::string start;  // "random:SEED"
   double qs = 0;
-  uint32_t iterations = 0;      // stage 1
-  std::string stop;             // stage 1: converged, plateau or iteration-limit
-  double dynamics_energy = 0;   // after stage 1
-  double seconds = 0;           // stage 1
-  bool descended = false;       // stage 2 ran on this candidate
-  DescentResult descent;        // stage 2 (points cleared)
-  double energy = 0;            // final: after stage 2 if it ran, else after stage 1
+  uint32_t iterations = 0;     // stage 1
+  std::string stop;            // stage 1: converged, plateau or iteration-limit
+  double dynamics_energy = 0;  // after stage 1
+  double seconds = 0;          // stage 1
+  bool descended = false;      // stage 2 ran on this candidate
+  DescentResult descent;       // stage 2 (points cleared)
+  double energy = 0;           // final: after stage 2 if it ran, else after stage 1
 };
 
 struct TuneResult {

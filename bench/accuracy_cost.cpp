@@ -29,7 +29,8 @@ struct Sample {
 };
 
 // Runs one engine through the checkpoints.
-void trace(Simulation& sim, const std::vector<uint32_t>& checkpoints, uint32_t limit, Sample base, std::vector<Sample>& out) {
+void trace(Simulation& sim, const std::vector<uint32_t>& checkpoints, uint32_t limit, Sample base,
+           std::vector<Sample>& out) {
   double seconds = 0;
   uint32_t done = 0;
   base.iterations = 0;

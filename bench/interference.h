@@ -25,8 +25,7 @@ inline Ticks read_ticks() {
   std::ifstream stat("/proc/stat");
   std::string cpu;
   long long user, nice, system, idle, iowait, irq, softirq, steal;
-  if (!(stat >> cpu >> user >> nice >> system >> idle >> iowait >> irq >> softirq >> steal) || cpu != "cpu")
-    return t;
+  if (!(stat >> cpu >> user >> nice >> system >> idle >> iowait >> irq >> softirq >> steal) || cpu != "cpu") return t;
   t.busy_all = user + nice + system + irq + softirq + steal;
   std::ifstream self("/proc/self/stat");
   std::string line;
@@ -45,9 +44,9 @@ inline Ticks read_ticks() {
 }
 
 struct QuietStats {
-  int measured = 0;   // repetitions kept
-  int retried = 0;    // repetitions thrown away because something else ran
-  int noisy = 0;      // kept although still disturbed (retries or budget used up)
+  int measured = 0;        // repetitions kept
+  int retried = 0;         // repetitions thrown away because something else ran
+  int noisy = 0;           // kept although still disturbed (retries or budget used up)
   double budget_s = 60.0;  // wall time all thrown-away repetitions together may take
 };
 

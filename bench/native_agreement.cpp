@@ -66,8 +66,14 @@ std::vector<float> scalar_accelerations(const NativeState& s) {
     float ac = std::fabs(cv);
     float t = fmin_(sv, ac) / fmax_(sv, ac);
     float t2 = t * t;
-    float p = t * (1.0f + t2 * (-0.3333314528f + t2 * (0.1999355085f + t2 * (-0.1420889944f + t2 * (0.1065626393f +
-              t2 * (-0.0752896400f + t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
+    float p =
+        t *
+        (1.0f + t2 * (-0.3333314528f +
+                      t2 * (0.1999355085f +
+                            t2 * (-0.1420889944f +
+                                  t2 * (0.1065626393f +
+                                        t2 * (-0.0752896400f +
+                                              t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
     float r = sv > ac ? 1.5707963268f - p : p;
     return cv < 0.0f ? 3.1415926536f - r : r;
   };
@@ -80,7 +86,8 @@ std::vector<float> scalar_accelerations(const NativeState& s) {
       for (uint32_t j = j0; j < std::min(j0 + 32, s.n); ++j) {
         const float xj[3] = {s.x[j], s.y[j], s.z[j]};
         const float dv[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
-        const float c[3] = {dv[1] * xi[2] - dv[2] * xi[1], dv[2] * xi[0] - dv[0] * xi[2], dv[0] * xi[1] - dv[1] * xi[0]};
+        const float c[3] = {dv[1] * xi[2] - dv[2] * xi[1], dv[2] * xi[0] - dv[0] * xi[2],
+                            dv[0] * xi[1] - dv[1] * xi[0]};
         const float s2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
         const float cosv = xi[0] * xj[0] + xi[1] * xj[1] + xi[2] * xj[2];
         const float sv = std::sqrt(s2);
@@ -162,9 +169,12 @@ BranchCensus count_branches(const NativeState& s) {
       float cx = dy * s.z[i] - dz * s.y[i], cy = dz * s.x[i] - dx * s.z[i], cz = dx * s.y[i] - dy * s.x[i];
       float s2 = cx * cx + cy * cy + cz * cz;
       float cosv = s.x[i] * s.x[j] + s.y[i] * s.y[j] + s.z[i] * s.z[j];
-      if (s2 == 0.0f) ++c.zero_pairs;
-      else if (!(s2 > min_s2)) ++c.tiny_pairs;
-      else if (s.law == 0 && s.antipode > 0.0f && -cosv * s.antipode > std::sqrt(s2)) ++c.rounded_pairs;
+      if (s2 == 0.0f)
+        ++c.zero_pairs;
+      else if (!(s2 > min_s2))
+        ++c.tiny_pairs;
+      else if (s.law == 0 && s.antipode > 0.0f && -cosv * s.antipode > std::sqrt(s2))
+        ++c.rounded_pairs;
     }
     double len = glm::length(glm::dvec3(s.ax[i], s.ay[i], s.az[i]));
     if (len == 0.0) ++c.zero_totals;
@@ -202,7 +212,8 @@ AgreementRow run_case(const Device& device, const NativeKernel& kernel, const st
   kernel.iterate(s);
   const float wmax = s.max_step / s.dt;
   for (uint32_t i = 0; i < s.n; ++i)
-    if (glm::length(glm::dvec3(s.vx[i], s.vy[i], s.vz[i])) >= double(wmax) * (1.0 - 1e-5)) ++row.census.velocities_clamped;
+    if (glm::length(glm::dvec3(s.vx[i], s.vy[i], s.vz[i])) >= double(wmax) * (1.0 - 1e-5))
+      ++row.census.velocities_clamped;
   gpu.run(kIterations - 1);
   for (uint32_t k = 1; k < kIterations; ++k) kernel.iterate(s);
   compare_state(gpu, s, true, row.native);

@@ -16,13 +16,13 @@ namespace sbn::bench {
 // How often each branch was taken, counted on the start (pairs i != j, targets) and in the
 // first iteration (moves, velocities), in the shaders' float32 arithmetic.
 struct BranchCensus {
-  uint64_t zero_pairs = 0;       // |c|^2 == 0: coincident or exactly antipodal (dropped)
-  uint64_t tiny_pairs = 0;       // 0 < |c|^2 <= MIN_S2 (dropped; an `s2 > 0` test keeps them)
-  uint64_t rounded_pairs = 0;    // inverse square with rounding: -cos * antipode > s
-  uint32_t zero_totals = 0;      // targets whose sum is exactly 0 (m == 0 in the safe length)
-  uint32_t capped = 0;           // targets with |total| qs2 > cap
-  uint32_t moves_clamped = 0;    // first move with |d| > D
-  uint32_t moves_zero = 0;       // first move with |d| == 0 (rotate_by_axis returns x)
+  uint64_t zero_pairs = 0;          // |c|^2 == 0: coincident or exactly antipodal (dropped)
+  uint64_t tiny_pairs = 0;          // 0 < |c|^2 <= MIN_S2 (dropped; an `s2 > 0` test keeps them)
+  uint64_t rounded_pairs = 0;       // inverse square with rounding: -cos * antipode > s
+  uint32_t zero_totals = 0;         // targets whose sum is exactly 0 (m == 0 in the safe length)
+  uint32_t capped = 0;              // targets with |total| qs2 > cap
+  uint32_t moves_clamped = 0;       // first move with |d| > D
+  uint32_t moves_zero = 0;          // first move with |d| == 0 (rotate_by_axis returns x)
   uint32_t velocities_clamped = 0;  // first velocity update with |w| > D / dt
 };
 

@@ -28,7 +28,7 @@
 namespace sbn::bench {
 namespace {
 
-constexpr uint32_t kBlock = 32;  // accel.comp's BLOCK
+constexpr uint32_t kBlock = 32;            // accel.comp's BLOCK
 constexpr float kMinS2 = float(kMinSin2);  // accel.comp's MIN_S2
 #ifndef SBN_TILE
 #define SBN_TILE 32
@@ -46,8 +46,13 @@ inline float angle_between(float s, float c) {
   float ac = fabs_(c);
   float t = fmin_(s, ac) / fmax_(s, ac);
   float t2 = t * t;
-  float p = t * (1.0f + t2 * (-0.3333314528f + t2 * (0.1999355085f + t2 * (-0.1420889944f + t2 * (0.1065626393f +
-            t2 * (-0.0752896400f + t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
+  float p =
+      t * (1.0f + t2 * (-0.3333314528f +
+                        t2 * (0.1999355085f +
+                              t2 * (-0.1420889944f +
+                                    t2 * (0.1065626393f +
+                                          t2 * (-0.0752896400f +
+                                                t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
   float r = s > ac ? 1.5707963268f - p : p;
   return c < 0.0f ? 3.1415926536f - r : r;
 }
@@ -153,8 +158,10 @@ void accelerate_law(const NativeState& s, float* ax, float* ay, float* az) {
 void accelerate(const NativeState& s, float* ax, float* ay, float* az) {
   switch (s.law) {
     case 0:
-      if (s.antipode > 0.0f) accelerate_law<0, true>(s, ax, ay, az);
-      else accelerate_law<0>(s, ax, ay, az);
+      if (s.antipode > 0.0f)
+        accelerate_law<0, true>(s, ax, ay, az);
+      else
+        accelerate_law<0>(s, ax, ay, az);
       break;
     case 1: accelerate_law<1>(s, ax, ay, az); break;
     case 3: accelerate_law<3>(s, ax, ay, az); break;

@@ -34,7 +34,7 @@ struct NativeKernel {
 // -march=native: with GCC 12 on this AVX-512 CPU that means AVX-512VL instructions (32 vector
 // registers, mask registers) on 256-bit vectors, GCC's default preferred width here.
 extern const NativeKernel kNativeMarchNative;
-extern const NativeKernel kNativeWidth512;      // -march=native -mprefer-vector-width=512
+extern const NativeKernel kNativeWidth512;  // -march=native -mprefer-vector-width=512
 // -march=native -mno-avx512f: AVX2 only (16 ymm registers, no mask registers). lavapipe's
 // JIT code on this CPU is 256-bit but AVX-512VL-encoded (32 registers, masks), like
 // kNativeMarchNative (docs/speed.md).
@@ -45,7 +45,7 @@ void native_init(NativeState& s, const NativeKernel& k, const std::vector<float>
                  float max_step, float damping, float qs2, float cap, float antipode);
 // The same with the float32 values GpuSimulation gives the shaders for these parameters,
 // charge and antipode radius (GpuSimulation::qs(), antipode()).
-void native_init(NativeState& s, const NativeKernel& k, const std::vector<float>& xyz, const SimParams& p,
-                 double qs, double antipode);
+void native_init(NativeState& s, const NativeKernel& k, const std::vector<float>& xyz, const SimParams& p, double qs,
+                 double antipode);
 
 }  // namespace sbn::bench

@@ -1,9 +1,9 @@
 // sbn-progressive-methods: builds a progressive table with the given options and prints the
 // ratio of every prefix's eq. 4 energy to the conjectured optimum and (with --standalone DIR)
 // to the standalone table of the same size. The measurements behind docs/progressive.md.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <fstream>
 #include <map>
 #include <string>
@@ -11,11 +11,11 @@
 
 #include "cli/args.h"
 #include "metrics/energy.h"
-#include "util/conjectured_optimum.h"
 #include "metrics/prefix_energy.h"
 #include "sets/point_file.h"
 #include "simulation/progressive_build.h"
 #include "util/atomic_file.h"
+#include "util/conjectured_optimum.h"
 
 namespace {
 
@@ -41,8 +41,8 @@ const char* kHelp =
 
 int run(int argc, char** argv) {
   sbn::Args args(argc, argv,
-                 {"n", "seed", "candidates", "min-prefix", "every", "power-of-two", "full-set", "iterations", "stall", "out",
-                  "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label"},
+                 {"n", "seed", "candidates", "min-prefix", "every", "power-of-two", "full-set", "iterations", "stall",
+                  "out", "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label"},
                  {"order", "help"});
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
@@ -70,15 +70,15 @@ int run(int argc, char** argv) {
     if (args.has("order")) pts = sbn::order_by_elimination(pts);
     if (o.descent.max_iterations > 1) {  // 1: measure the points as given
       std::vector<double> w = sbn::prefix_weights(pts.size(), o.weights);
-    if (args.has("only")) {
-      std::fill(w.begin(), w.end(), 0.0);
-      for (uint32_t k : args.integer_list("only", "", 1, uint32_t(pts.size()))) w[k - 1] = 1.0;
-    }
-    sbn::ProgressiveResult r = sbn::descend_progressive(pts, w, o.descent);
-    std::fprintf(stderr, "descent: %.6f -> %.6f, %u iterations (%s)\n", r.objective_before, r.objective_after,
-                 r.iterations, r.stop.c_str());
-    pts = r.points;
-    seconds = r.seconds;
+      if (args.has("only")) {
+        std::fill(w.begin(), w.end(), 0.0);
+        for (uint32_t k : args.integer_list("only", "", 1, uint32_t(pts.size()))) w[k - 1] = 1.0;
+      }
+      sbn::ProgressiveResult r = sbn::descend_progressive(pts, w, o.descent);
+      std::fprintf(stderr, "descent: %.6f -> %.6f, %u iterations (%s)\n", r.objective_before, r.objective_after,
+                   r.iterations, r.stop.c_str());
+      pts = r.points;
+      seconds = r.seconds;
     }
   } else {
     sbn::ProgressiveBuild b = sbn::build_progressive(n, o);

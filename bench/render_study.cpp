@@ -35,7 +35,6 @@ const char* kHelp =
     "Appends rows scene,env,regime,set,n,rotation,ssim,rmse,seconds (regime: stored, global,\n"
     "pixel, or reference-check) to the CSV, with a header if the file is new.\n";
 
-
 std::string base_name(const std::string& path) {
   auto slash = path.rfind('/');
   std::string b = slash == std::string::npos ? path : path.substr(slash + 1);
@@ -50,8 +49,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 int study(int argc, char** argv) {
   using namespace sbn;
   using namespace sbn::render;
-  std::set<std::string> options = {"scene", "env", "out", "sets", "sizes", "rotations",
-                                   "width", "height", "reference-directions", "exposure"};
+  std::set<std::string> options = {
+      "scene", "env", "out", "sets", "sizes", "rotations", "width", "height", "reference-directions", "exposure"};
   std::set<std::string> flags = {"help"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);

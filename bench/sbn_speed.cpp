@@ -121,7 +121,7 @@ Row measure(const Device& device, uint32_t n, Law law, int reps, double target_s
   Points start = random_points(n, 1);
   GpuSimulation gpu(device, params_for(law), start);
   const Points gpu_start = gpu.positions();  // native starts from the device's float32 positions
-  gpu.run(2);  // warm-up
+  gpu.run(2);                                // warm-up
   // The faster of two single iterations sizes the repetitions (one can be disturbed).
   double g1 = std::min(gpu.run(1).device_seconds, gpu.run(1).device_seconds);
   row.gpu_iters = iterations_for(g1, target_s);
@@ -158,8 +158,9 @@ Row measure(const Device& device, uint32_t n, Law law, int reps, double target_s
   };
   auto run_native = [&] {
     for (size_t v = 0; v < kernels.size(); ++v) {
-      double ms = quiet_run([&] { return 1e3 * time_native(states[v], *kernels[v], native_iters[v]) / native_iters[v]; },
-                            g_quiet, g_max_retries);
+      double ms =
+          quiet_run([&] { return 1e3 * time_native(states[v], *kernels[v], native_iters[v]) / native_iters[v]; },
+                    g_quiet, g_max_retries);
       (v == 0 ? row.native : row.variants[v - 1]).ms.push_back(ms);
     }
   };
@@ -205,8 +206,7 @@ TwinCheck twin_check(const Device& device, uint32_t n, Law law) {
   native_init(s, kNativeMarchNative, to_float_xyz(f), params_for(law), gpu.qs(), gpu.antipode());
   std::vector<glm::dvec3> native(n);
   for (uint32_t i = 0; i < n; ++i) native[i] = glm::dvec3(s.ax[i], s.ay[i], s.az[i]);
-  std::vector<glm::dvec3> twin =
-      cpu_accelerations(f, law, gpu.qs(), acceleration_cap(params_for(law)), gpu.antipode());
+  std::vector<glm::dvec3> twin = cpu_accelerations(f, law, gpu.qs(), acceleration_cap(params_for(law)), gpu.antipode());
   std::vector<glm::dvec3> vulkan = gpu.accelerations();
   return {law, rel_diff(native, twin), rel_diff(vulkan, twin), rel_diff(native, vulkan)};
 }
@@ -315,31 +315,34 @@ int speed(int argc, char** argv) {
   bool bits = true, raw = true;
   for (const NativeKernel* k : checked) {
     emit(std::string("## Same arithmetic, bit for bit: ") + k->name + " against " + vname + "\n\n");
-    emit("Initial accelerations, then positions and accelerations after the iterations; each start goes "
-         "through GpuSimulation (prepare_start) and the native loop gets the device's float32 positions. "
-         "Branch counts: pairs i != j with |c|^2 = 0 / 0 < |c|^2 <= MIN_S2 / the antipode rounding acting; "
-         "targets with a zero sum / |a| at the cap; first moves clamped to D / of length 0; first "
-         "velocities clamped to D/dt.\n\n");
-    emit("| start | law | N | it | pairs 0 | pairs tiny | pairs rounded | sum 0 | capped | move clamped | move 0 "
-         "| velocity clamped | floats | differing (max ulps) | scalar ref: floats | differing |\n"
-         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    emit(
+        "Initial accelerations, then positions and accelerations after the iterations; each start goes "
+        "through GpuSimulation (prepare_start) and the native loop gets the device's float32 positions. "
+        "Branch counts: pairs i != j with |c|^2 = 0 / 0 < |c|^2 <= MIN_S2 / the antipode rounding acting; "
+        "targets with a zero sum / |a| at the cap; first moves clamped to D / of length 0; first "
+        "velocities clamped to D/dt.\n\n");
+    emit(
+        "| start | law | N | it | pairs 0 | pairs tiny | pairs rounded | sum 0 | capped | move clamped | move 0 "
+        "| velocity clamped | floats | differing (max ulps) | scalar ref: floats | differing |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const AgreementRow& r : check_agreement(device, *k)) {
       bits = bits && r.native.differing == 0 && r.scalar.differing == 0;
       const BranchCensus& b = r.census;
       char line[512];
-      std::snprintf(line, sizeof line,
-                    "| %s | %s | %u | %u | %llu | %llu | %llu | %u | %u | %u | %u | %u | %llu | %llu (%u) | %llu | %llu |\n",
-                    r.name.c_str(), std::string(law_name(Law(r.law))).c_str(), r.n, r.iterations,
-                    (unsigned long long)b.zero_pairs, (unsigned long long)b.tiny_pairs,
-                    (unsigned long long)b.rounded_pairs, b.zero_totals, b.capped, b.moves_clamped, b.moves_zero,
-                    b.velocities_clamped, (unsigned long long)r.native.floats,
-                    (unsigned long long)r.native.differing, r.native.max_ulps, (unsigned long long)r.scalar.floats,
-                    (unsigned long long)r.scalar.differing);
+      std::snprintf(
+          line, sizeof line,
+          "| %s | %s | %u | %u | %llu | %llu | %llu | %u | %u | %u | %u | %u | %llu | %llu (%u) | %llu | %llu |\n",
+          r.name.c_str(), std::string(law_name(Law(r.law))).c_str(), r.n, r.iterations,
+          (unsigned long long)b.zero_pairs, (unsigned long long)b.tiny_pairs, (unsigned long long)b.rounded_pairs,
+          b.zero_totals, b.capped, b.moves_clamped, b.moves_zero, b.velocities_clamped,
+          (unsigned long long)r.native.floats, (unsigned long long)r.native.differing, r.native.max_ulps,
+          (unsigned long long)r.scalar.floats, (unsigned long long)r.scalar.differing);
       emit(line);
     }
-    emit("\nStarts the device path never gets (prepare_start would jitter them): duplicates, pairs "
-         "1e-7..5e-7 rad apart; the kernel's initial accelerations against the scalar transcription.\n\n"
-         "| start | law | N | floats | differing (max ulps) |\n|---|---|---|---|---|\n");
+    emit(
+        "\nStarts the device path never gets (prepare_start would jitter them): duplicates, pairs "
+        "1e-7..5e-7 rad apart; the kernel's initial accelerations against the scalar transcription.\n\n"
+        "| start | law | N | floats | differing (max ulps) |\n|---|---|---|---|---|\n");
     for (const ScalarRow& r : check_raw_starts(*k)) {
       raw = raw && r.scalar.differing == 0;  // CPU against CPU: required everywhere
       char line[256];
@@ -370,7 +373,8 @@ int speed(int argc, char** argv) {
   std::vector<Row> rows;
   emit("## Time per iteration\n\n");
   std::string head = std::string("| N | law | ") + vname + " ms | native ms | " + vname +
-                     " G pairs/s | native G pairs/s | " + vname + "/native | same, fastest reps | " + vname + " wall ms |";
+                     " G pairs/s | native G pairs/s | " + vname + "/native | same, fastest reps | " + vname +
+                     " wall ms |";
   std::string rule = "|---|---|---|---|---|---|---|---|---|";
   if (variants) {
     head += " native 512-bit ms | native AVX2 ms | " + std::string(vname) + "/AVX2 |";
@@ -386,8 +390,8 @@ int speed(int argc, char** argv) {
                          fmt("%.2f", g / c) + " | " + fmt("%.2f", r.gpu.min() / r.native.min()) + " | " +
                          fmt("%.3f", r.gpu_wall.median()) + " |";
       if (variants)
-        line += std::string(" ") + fmt("%.3f", r.variants[0].median()) + " | " +
-                fmt("%.3f", r.variants[1].median()) + " | " + fmt("%.2f", g / r.variants[1].median()) + " |";
+        line += std::string(" ") + fmt("%.3f", r.variants[0].median()) + " | " + fmt("%.3f", r.variants[1].median()) +
+                " | " + fmt("%.2f", g / r.variants[1].median()) + " |";
       emit(line + "\n");
       rows.push_back(std::move(r));
     }
@@ -416,8 +420,8 @@ int speed(int argc, char** argv) {
       double gm = found->gpu.median(), cm = found->native.median();
       g.push_back({double(n), gm});
       c.push_back({double(n), cm});
-      emit("| " + std::to_string(n) + " | " + fmt("%.3f", gm) + " | " + fmt("%.3f", cm) + " | " +
-           fmt("%.2f", gm / cm) + " |\n");
+      emit("| " + std::to_string(n) + " | " + fmt("%.3f", gm) + " | " + fmt("%.3f", cm) + " | " + fmt("%.2f", gm / cm) +
+           " |\n");
     }
     if (g.size() >= 2) {
       emit("\nfitted exponent of N (least squares on log t = a + b log N), all sizes: " + std::string(vname) + " " +

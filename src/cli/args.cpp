@@ -82,8 +82,8 @@ uint64_t parse_integer(const std::string& name, const std::string& s, uint64_t m
   errno = 0;
   unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
   if (errno == ERANGE || v < min || v > max)
-    throw UsageError("--" + name + ": " + s + " is out of range [" + std::to_string(min) + ", " +
-                     std::to_string(max) + "]");
+    throw UsageError("--" + name + ": " + s + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) +
+                     "]");
   return v;
 }
 
@@ -95,7 +95,8 @@ uint64_t Args::integer(const std::string& name, uint64_t fallback, uint64_t min,
 std::vector<uint32_t> Args::integer_list(const std::string& name, const std::string& fallback, uint32_t min,
                                          uint32_t max) const {
   std::vector<uint32_t> out;
-  for (const std::string& item : split_list(get(name, fallback))) out.push_back(uint32_t(parse_integer(name, item, min, max)));
+  for (const std::string& item : split_list(get(name, fallback)))
+    out.push_back(uint32_t(parse_integer(name, item, min, max)));
   if (out.empty()) throw UsageError("--" + name + " is empty");
   return out;
 }

@@ -5,8 +5,8 @@
 
 #include "cli/args.h"
 #include "sets/point_file.h"
-#include "util/atomic_file.h"
 #include "simulation/energy_descent.h"
+#include "util/atomic_file.h"
 
 namespace {
 
@@ -52,10 +52,11 @@ int run(int argc, char** argv) {
   if (args.has("trace")) sbn::write_file_atomically(args.get("trace", ""), trace);
   if (args.has("out")) sbn::write_point_file(args.get("out", ""), r.points);
   double drop = (r.energy_before - r.energy_after) / r.energy_before;
-  std::printf("N=%zu energy_before=%.9e energy_after=%.9e relative_drop=%.3e iterations=%u evaluations=%u "
-              "stop=%s gradient_rms=%.3e seconds=%.2f\n",
-              pts.size(), r.energy_before, r.energy_after, drop, r.iterations, r.evaluations, r.stop.c_str(),
-              r.gradient_rms, r.seconds);
+  std::printf(
+      "N=%zu energy_before=%.9e energy_after=%.9e relative_drop=%.3e iterations=%u evaluations=%u "
+      "stop=%s gradient_rms=%.3e seconds=%.2f\n",
+      pts.size(), r.energy_before, r.energy_after, drop, r.iterations, r.evaluations, r.stop.c_str(), r.gradient_rms,
+      r.seconds);
   if (check >= 0 && drop > check) {
     std::fprintf(stderr, "sbn-descend: %s is not at a local minimum: the energy fell by %.3e > %.3e\n",
                  args.positional()[0].c_str(), drop, check);

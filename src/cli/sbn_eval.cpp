@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "cli/args.h"
-#include "metrics/quality.h"
 #include "metrics/pair_correlation.h"
+#include "metrics/quality.h"
 #include "metrics/spectrum.h"
 #include "metrics/structure.h"
 #include "sets/point_file.h"
@@ -46,7 +46,7 @@ struct Extras {
   uint32_t spectrum_l = 0, pcf_bins = 0;
   bool spectrum = false, pcf = false;
   double pcf_max = -1;  // < 0: the default range for the file's N
-  sbn::Points start;     // empty: no --start
+  sbn::Points start;    // empty: no --start
 };
 
 double pcf_range(const Extras& x, size_t n) {
@@ -73,8 +73,11 @@ nlohmann::json to_json(const std::string& path, const sbn::Points& pts, const sb
   for (const auto& e : r.integration)
     j["integration"][e.name] = {{"exact", e.exact}, {"mean_abs", e.mean_abs}, {"rms", e.rms}, {"max_abs", e.max_abs}};
   auto st = sbn::measure_structure(pts, x.start);
-  j["structure"] = {{"spectral_roughness", st.roughness}, {"roughness_judged", st.roughness_judged},
-                    {"antipodal_fraction", st.antipodal}, {"structured", st.structured}, {"verdict", st.verdict}};
+  j["structure"] = {{"spectral_roughness", st.roughness},
+                    {"roughness_judged", st.roughness_judged},
+                    {"antipodal_fraction", st.antipodal},
+                    {"structured", st.structured},
+                    {"verdict", st.verdict}};
   if (st.memory >= 0) j["structure"]["neighbour_memory"] = st.memory;
   if (x.spectrum) j["spectrum"] = sbn::angular_power_spectrum(pts, x.spectrum_l);
   if (x.pcf) {
@@ -144,8 +147,8 @@ int run(int argc, char** argv) {
     x.start = sbn::read_point_file(args.get("start", ""));
     for (size_t k = 0; k < sets.size(); ++k)
       if (sets[k].size() != x.start.size())
-        throw sbn::UsageError("--start has " + std::to_string(x.start.size()) + " points but " +
-                              args.positional()[k] + " has " + std::to_string(sets[k].size()));
+        throw sbn::UsageError("--start has " + std::to_string(x.start.size()) + " points but " + args.positional()[k] +
+                              " has " + std::to_string(sets[k].size()));
   }
   nlohmann::json all = nlohmann::json::array();
   for (size_t k = 0; k < sets.size(); ++k) {

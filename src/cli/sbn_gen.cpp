@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <string>
 
@@ -47,9 +47,21 @@ const char* kHelp =
 
 int gen(int argc, char** argv) {
   using namespace sbn;
-  std::set<std::string> options = {"method", "n",    "law",  "qs",   "dt",     "max-step", "damping",
-                                   "iterations", "tolerance", "plateau", "descent-iterations",
-                                   "init", "seed", "out", "engine"};
+  std::set<std::string> options = {"method",
+                                   "n",
+                                   "law",
+                                   "qs",
+                                   "dt",
+                                   "max-step",
+                                   "damping",
+                                   "iterations",
+                                   "tolerance",
+                                   "plateau",
+                                   "descent-iterations",
+                                   "init",
+                                   "seed",
+                                   "out",
+                                   "engine"};
   std::set<std::string> flags = {"help"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
@@ -95,8 +107,9 @@ int gen(int argc, char** argv) {
     summary = buf;
   } else {
     std::string init = args.get("init", "random");
-    Points start = init == "random" ? random_points(n, seed) : init == "fibonacci" ? fibonacci_points(n)
-                                                                                     : read_point_file(init);
+    Points start = init == "random"      ? random_points(n, seed)
+                   : init == "fibonacci" ? fibonacci_points(n)
+                                         : read_point_file(init);
     if (start.size() != n)
       throw UsageError("--init file '" + init + "' holds " + std::to_string(start.size()) + " points, --n is " +
                        std::to_string(n));

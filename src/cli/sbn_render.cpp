@@ -44,9 +44,19 @@ const char* kHelp =
 int render_main(int argc, char** argv) {
   using namespace sbn;
   using namespace sbn::render;
-  std::set<std::string> options = {"scene", "env", "out", "samples", "set", "width", "height",
-                                   "seed", "env-intensity", "exposure", "samples-per-dispatch",
-                                   "reference-directions", "reference-subsamples"};
+  std::set<std::string> options = {"scene",
+                                   "env",
+                                   "out",
+                                   "samples",
+                                   "set",
+                                   "width",
+                                   "height",
+                                   "seed",
+                                   "env-intensity",
+                                   "exposure",
+                                   "samples-per-dispatch",
+                                   "reference-directions",
+                                   "reference-subsamples"};
   std::set<std::string> flags = {"help", "reference", "rotate", "global-rotation", "full-pipeline", "list-tables"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
@@ -70,12 +80,12 @@ int render_main(int argc, char** argv) {
   qp.directions = uint32_t(args.integer("reference-directions", qp.directions, 1, 1u << 22));
   qp.subsamples = uint32_t(args.integer("reference-subsamples", qp.subsamples, 1, 16));
   const TableVariant* table =
-      reference ? nullptr
-                : &find_variant(args.get("set", "sbn"), uint32_t(args.integer("samples", 32, 1, 1u << 20)));
+      reference ? nullptr : &find_variant(args.get("set", "sbn"), uint32_t(args.integer("samples", 32, 1, 1u << 20)));
   RenderOptions ro;
   ro.width = uint32_t(args.integer("width", 256, 1, 16384));
   ro.height = uint32_t(args.integer("height", 256, 1, 16384));
-  if (args.has("rotate") && args.has("global-rotation")) throw UsageError("--rotate and --global-rotation exclude each other");
+  if (args.has("rotate") && args.has("global-rotation"))
+    throw UsageError("--rotate and --global-rotation exclude each other");
   ro.rotate = args.has("rotate") || args.has("global-rotation");
   ro.global_rotation = args.has("global-rotation");
   ro.seed = uint32_t(args.integer("seed", 1, 0, UINT32_MAX));
@@ -112,18 +122,18 @@ int render_main(int argc, char** argv) {
     path = table->in_buffer ? "storage buffer" : "const array";
   }
   write_output_pair(prefix, encode_exr(r.image), encode_png(r.image, exposure));
-  const std::string rotation = !ro.rotate ? ""
-                               : (ro.global_rotation ? ", one rotation seed " : ", rotated per pixel seed ") +
-                                     std::to_string(ro.seed);
+  const std::string rotation =
+      !ro.rotate
+          ? ""
+          : (ro.global_rotation ? ", one rotation seed " : ", rotated per pixel seed ") + std::to_string(ro.seed);
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf(
       "sbn-render: %s (%s, N=%u) %ux%u%s; %zu triangles, %zu BVH nodes; %s; camera %s; %s: %.3f s in %u "
       "dispatch(es), wall %.2f s; %llu visibility rays; %s.exr %s.png\n",
-      name.c_str(), path.c_str(), n, ro.width, ro.height,
-      rotation.c_str(), scene.triangle_count(),
+      name.c_str(), path.c_str(), n, ro.width, ro.height, rotation.c_str(), scene.triangle_count(),
       renderer.bvh().nodes.size(), describe(r.features).c_str(), scene.camera ? "from file" : "framed",
-      session.device->name().c_str(), r.device_seconds, r.dispatches, wall, static_cast<unsigned long long>(r.visibility_rays), prefix.c_str(),
-      prefix.c_str());
+      session.device->name().c_str(), r.device_seconds, r.dispatches, wall,
+      static_cast<unsigned long long>(r.visibility_rays), prefix.c_str(), prefix.c_str());
   return 0;
 }
 

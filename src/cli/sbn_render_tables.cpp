@@ -49,7 +49,8 @@ int run(int argc, char** argv) {
   for (const std::string& e : sbn::split_list(args.get("extra", ""))) {
     auto colon = e.find(':');
     if (colon == std::string::npos) throw sbn::UsageError("--extra wants SET:N, got '" + e + "'");
-    wanted.emplace_back(e.substr(0, colon), uint32_t(sbn::parse_integer("extra", e.substr(colon + 1), 1, sbn::kTableMaxN)));
+    wanted.emplace_back(e.substr(0, colon),
+                        uint32_t(sbn::parse_integer("extra", e.substr(colon + 1), 1, sbn::kTableMaxN)));
   }
   if (wanted.empty()) throw sbn::UsageError("nothing to write (give --sets and --sizes)");
   std::string command = "sbn-render-tables";

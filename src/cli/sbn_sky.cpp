@@ -25,10 +25,10 @@ const char* kHelp =
     "  --float                32-bit float channels instead of half\n";
 
 int run(int argc, char** argv) {
-  sbn::Args args(argc, argv,
-                 {"out", "width", "height", "sun-elevation", "sun-azimuth", "sun-radius", "sun-irradiance", "sky",
-                  "ground"},
-                 {"help", "float"});
+  sbn::Args args(
+      argc, argv,
+      {"out", "width", "height", "sun-elevation", "sun-azimuth", "sun-radius", "sun-irradiance", "sky", "ground"},
+      {"help", "float"});
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -48,7 +48,8 @@ int run(int argc, char** argv) {
   // A small sun's radiance overflows half floats (65504) into infinity, which readers reject.
   if (!args.has("float"))
     for (float v : sky.data)
-      if (v > 65504.0f) throw sbn::UsageError("the sun's radiance (" + std::to_string(v) + ") does not fit half floats; add --float");
+      if (v > 65504.0f)
+        throw sbn::UsageError("the sun's radiance (" + std::to_string(v) + ") does not fit half floats; add --float");
   sbn::render::write_exr(sky, args.get("out", ""), !args.has("float"));
   return 0;
 }

@@ -29,9 +29,7 @@ const char* kHelp =
     "\n"
     "Exit codes: 0 ok, 2 bad usage or bad input.\n";
 
-bool is_manifest(const std::string& path) {
-  return path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-}
+bool is_manifest(const std::string& path) { return path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0; }
 
 // One line per problem; returns whether the file is good.
 bool verify(const std::string& path) {

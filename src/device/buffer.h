@@ -18,7 +18,10 @@ class Buffer {
   VkBuffer handle() const { return buffer_.get(); }
   VkDeviceSize size() const { return size_; }
   void* data() const { return mapped_; }
-  template <class T> T* as() const { return static_cast<T*>(mapped_); }
+  template <class T>
+  T* as() const {
+    return static_cast<T*>(mapped_);
+  }
 
  private:
   // Declared before the buffer, so the buffer is destroyed first.

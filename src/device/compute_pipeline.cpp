@@ -7,9 +7,8 @@
 
 namespace sbn {
 
-ComputePipeline::ComputePipeline(const Device& device, const uint32_t* spirv, size_t spirv_bytes,
-                                 uint32_t buffer_count, uint32_t push_constant_bytes,
-                                 const std::vector<SpecConstant>& specialization)
+ComputePipeline::ComputePipeline(const Device& device, const uint32_t* spirv, size_t spirv_bytes, uint32_t buffer_count,
+                                 uint32_t push_constant_bytes, const std::vector<SpecConstant>& specialization)
     : device_(device),
       buffer_count_(buffer_count),
       push_bytes_(push_constant_bytes),

@@ -46,8 +46,7 @@ std::string lower(std::string s) {
   return s;
 }
 
-const char* kNoDevice =
-    "no Vulkan device found: install the package mesa-vulkan-drivers for the lavapipe CPU device";
+const char* kNoDevice = "no Vulkan device found: install the package mesa-vulkan-drivers for the lavapipe CPU device";
 
 }  // namespace
 
@@ -70,20 +69,29 @@ Device::Device(const Instance& instance, const std::string& selector)
   int chosen = -1;
   if (selector.empty()) {
     for (const auto& d : infos)
-      if (d.driver == VK_DRIVER_ID_MESA_LLVMPIPE) { chosen = int(d.index); break; }
+      if (d.driver == VK_DRIVER_ID_MESA_LLVMPIPE) {
+        chosen = int(d.index);
+        break;
+      }
     if (chosen < 0)
       for (const auto& d : infos)
-        if (d.type == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU) { chosen = int(d.index); break; }
+        if (d.type == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU) {
+          chosen = int(d.index);
+          break;
+        }
     if (chosen < 0) chosen = 0;
   } else if (std::all_of(selector.begin(), selector.end(), ::isdigit)) {
     unsigned long idx = std::stoul(selector);
     if (idx >= infos.size())
-      throw NoDeviceError("no Vulkan device with index " + selector + "; there are " +
-                          std::to_string(infos.size()) + " (see --list-devices)");
+      throw NoDeviceError("no Vulkan device with index " + selector + "; there are " + std::to_string(infos.size()) +
+                          " (see --list-devices)");
     chosen = int(idx);
   } else {
     for (const auto& d : infos)
-      if (lower(d.name).find(lower(selector)) != std::string::npos) { chosen = int(d.index); break; }
+      if (lower(d.name).find(lower(selector)) != std::string::npos) {
+        chosen = int(d.index);
+        break;
+      }
     if (chosen < 0) throw NoDeviceError("no Vulkan device matches '" + selector + "' (see --list-devices)");
   }
   const VkPhysicalDevice physical = devices[chosen];

@@ -44,8 +44,9 @@ Instance::Instance(bool validation) : instance_([](VkInstance i) { vkDestroyInst
   std::vector<const char*> layers, extensions;
   if (validation) {
     if (!layer_present(kValidationLayer))
-      throw NoDeviceError("validation requested but VK_LAYER_KHRONOS_validation is missing: "
-                          "install the package vulkan-validationlayers");
+      throw NoDeviceError(
+          "validation requested but VK_LAYER_KHRONOS_validation is missing: "
+          "install the package vulkan-validationlayers");
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
@@ -81,9 +82,8 @@ Instance::Instance(bool validation) : instance_([](VkInstance i) { vkDestroyInst
     throw NoDeviceError(std::string("no Vulkan driver found (vkCreateInstance: ") + vk_result_name(r) +
                         "): install the package mesa-vulkan-drivers for the lavapipe CPU device");
   if (r != VK_SUCCESS) {
-    std::string hint = driver_files.empty()
-                           ? "check the Vulkan driver installation (mesa-vulkan-drivers for lavapipe)"
-                           : driver_files;
+    std::string hint =
+        driver_files.empty() ? "check the Vulkan driver installation (mesa-vulkan-drivers for lavapipe)" : driver_files;
     throw NoDeviceError(std::string("cannot create a Vulkan instance (vkCreateInstance: ") + vk_result_name(r) + "); " +
                         hint);
   }

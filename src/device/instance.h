@@ -25,8 +25,7 @@ class Instance {
  private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
                                                    VkDebugUtilsMessageTypeFlagsEXT types,
-                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
-                                                   void* self);
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
   // Declared first, so it outlives the instance: destroying the instance is validated too.
   std::atomic<int> errors_{0};
   UniqueHandle<VkInstance> instance_;

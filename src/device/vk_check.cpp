@@ -17,7 +17,8 @@ VkResult vulkan_fault_at(const char* call) {
 
 const char* vk_result_name(VkResult result) {
   switch (result) {
-#define SBN_NAME(r) case r: return #r;
+#define SBN_NAME(r) \
+  case r: return #r;
     SBN_NAME(VK_SUCCESS)
     SBN_NAME(VK_NOT_READY)
     SBN_NAME(VK_TIMEOUT)

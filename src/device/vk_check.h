@@ -32,10 +32,9 @@ VkResult vulkan_fault_at(const char* call);        // VK_SUCCESS when no hook is
 
 }  // namespace sbn
 
-#define VK_CHECK(call)                                                   \
-  do {                                                                   \
-    VkResult vk_check_result_ = ::sbn::vulkan_fault_at(#call);           \
-    if (vk_check_result_ == VK_SUCCESS) vk_check_result_ = (call);       \
-    if (vk_check_result_ != VK_SUCCESS)                                  \
-      ::sbn::throw_vk_error(vk_check_result_, #call, __FILE__, __LINE__); \
+#define VK_CHECK(call)                                                                                      \
+  do {                                                                                                      \
+    VkResult vk_check_result_ = ::sbn::vulkan_fault_at(#call);                                              \
+    if (vk_check_result_ == VK_SUCCESS) vk_check_result_ = (call);                                          \
+    if (vk_check_result_ != VK_SUCCESS) ::sbn::throw_vk_error(vk_check_result_, #call, __FILE__, __LINE__); \
   } while (0)

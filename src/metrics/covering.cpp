@@ -76,7 +76,7 @@ Cell voronoi_cell(const Points& pts, const PointGrid& grid, uint32_t i, double r
     grid.for_each_within(p, rho, [&](uint32_t j) {
       glm::dvec3 d = p - pts[j];
       double b = 0.5 * (d.x * d.x + d.y * d.y + d.z * d.z);  // 1 - p.q without cancellation
-      if (b == 0.0 || poly.empty()) return;  // p itself, or a coincident point
+      if (b == 0.0 || poly.empty()) return;                  // p itself, or a coincident point
       clip(poly, tmp, {{glm::dot(pts[j], e1), glm::dot(pts[j], e2)}, b});
     });
     Cell c{0.0, p, true};
@@ -106,7 +106,8 @@ Covering covering_radius(const Points& points) {
   {
     Poly poly, tmp;
 #pragma omp for schedule(dynamic, 64)
-    for (long i = 0; i < n; ++i) cells[i] = voronoi_cell(points, grid, uint32_t(i), std::min(2.0, 3 * spacing), poly, tmp);
+    for (long i = 0; i < n; ++i)
+      cells[i] = voronoi_cell(points, grid, uint32_t(i), std::min(2.0, 3 * spacing), poly, tmp);
   }
   Covering best{-1.0, {0, 0, 1}, true};
   for (const auto& c : cells) {  // in index order: deterministic
@@ -142,7 +143,7 @@ Covering covering_radius_probe(const Points& points, uint32_t probes) {
 
 double mesh_ratio(double covering_radius, double separation) {
   if (!std::isfinite(separation)) return std::numeric_limits<double>::quiet_NaN();  // N < 2: no pairs
-  return covering_radius / (separation / 2.0);  // coincident points: +infinity
+  return covering_radius / (separation / 2.0);                                      // coincident points: +infinity
 }
 
 }  // namespace sbn

@@ -8,9 +8,9 @@
 namespace sbn {
 
 struct Covering {
-  double radius;     // radians
-  glm::dvec3 hole;   // a point of the sphere at that distance from the set (the hole's centre)
-  bool exact;        // false: the fallback probe estimate (a lower bound) was used
+  double radius;    // radians
+  glm::dvec3 hole;  // a point of the sphere at that distance from the set (the hole's centre)
+  bool exact;       // false: the fallback probe estimate (a lower bound) was used
 };
 
 // Exact up to rounding (~1e-15 rad) whenever the radius is below atan(1e4) ~ 89.994 deg:

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "metrics/rotation.h"
 #include "metrics/legendre.h"
+#include "metrics/rotation.h"
 
 namespace sbn {
 namespace {
@@ -26,7 +26,8 @@ const std::vector<Integrand>& test_integrands() {
          double x = p.x, y = p.y, z = p.z;
          return 1 + x + y * y + x * x * y + x * x * x * x + y * y * y * y * y + x * x * y * y * z * z;
        }},
-      {"tanh_step", 4.0 * std::numbers::pi, [](const glm::dvec3& p) { return 1.0 + std::tanh(-9.0 * (p.x + p.y - p.z)); }},
+      {"tanh_step", 4.0 * std::numbers::pi,
+       [](const glm::dvec3& p) { return 1.0 + std::tanh(-9.0 * (p.x + p.y - p.z)); }},
       {"cap_step", 2.0 * std::numbers::pi, [](const glm::dvec3& p) { return p.z > 0.0 ? 1.0 : 0.0; }},
       // Off-centre versions: an antipodally symmetric set integrates the two above exactly.
       {"tanh_cap", 2.0 * std::numbers::pi * (2.0 + (log_cosh(4.5) - log_cosh(13.5)) / 9.0),

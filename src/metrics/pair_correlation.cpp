@@ -6,13 +6,14 @@
 #include <stdexcept>
 
 namespace sbn {
-namespace {
-}
+namespace {}
 
 PairCorrelation pair_correlation(const Points& points, uint32_t bins, double max_angle) {
-  if (max_angle > std::numbers::pi && max_angle < std::numbers::pi + 1e-9) max_angle = std::numbers::pi;  // pi typed with a few digits
+  if (max_angle > std::numbers::pi && max_angle < std::numbers::pi + 1e-9)
+    max_angle = std::numbers::pi;  // pi typed with a few digits
   if (bins == 0) throw std::invalid_argument("pair correlation needs at least 1 bin");
-  if (!(max_angle > 0.0 && max_angle <= std::numbers::pi)) throw std::invalid_argument("pair correlation range must be in (0, pi]");
+  if (!(max_angle > 0.0 && max_angle <= std::numbers::pi))
+    throw std::invalid_argument("pair correlation range must be in (0, pi]");
   const long n = long(points.size());
   const double width = max_angle / bins;
   // Pairs farther than max_angle are skipped by their squared chord, before any asin.

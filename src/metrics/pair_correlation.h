@@ -8,9 +8,9 @@
 namespace sbn {
 
 struct PairCorrelation {
-  std::vector<double> edges;   // bins + 1 angles in radians, uniform from 0 to max_angle
-  std::vector<uint64_t> pairs; // unordered pairs whose angle falls in each bin
-  std::vector<double> g;       // pairs / the count expected for i.i.d. uniform points
+  std::vector<double> edges;    // bins + 1 angles in radians, uniform from 0 to max_angle
+  std::vector<uint64_t> pairs;  // unordered pairs whose angle falls in each bin
+  std::vector<double> g;        // pairs / the count expected for i.i.d. uniform points
 };
 
 // Histogram of pair angles normalised by the uniform expectation N(N-1)/2 * (cos a - cos b)/2

@@ -7,7 +7,7 @@
 namespace sbn {
 
 struct Separation {
-  double angle;  // radians; +infinity for fewer than 2 points
+  double angle;   // radians; +infinity for fewer than 2 points
   uint32_t i, j;  // a closest pair (the first in index order), i < j
 };
 

@@ -21,8 +21,8 @@ bool scene_is_convex(const Scene& scene, uint64_t max_work) {
   const float size = std::max(glm::length(b.hi - b.lo), 1e-30f), tolerance = 1e-5f * size;
   // The shader's hit points carry float rounding of the coordinates' magnitude; keep that
   // (a few ulps, 2^-20 here) far below the margin between tolerance and ray offset (9e-5).
-  const float extent = std::max({std::abs(b.lo.x), std::abs(b.lo.y), std::abs(b.lo.z), std::abs(b.hi.x),
-                                 std::abs(b.hi.y), std::abs(b.hi.z)});
+  const float extent = std::max(
+      {std::abs(b.lo.x), std::abs(b.lo.y), std::abs(b.lo.z), std::abs(b.hi.x), std::abs(b.hi.y), std::abs(b.hi.z)});
   if (!(extent * 0x1p-20f < tolerance)) return false;
   for (size_t t = 0; t < tris; ++t) {
     const glm::vec3& p0 = scene.positions[3 * t];
@@ -59,8 +59,8 @@ Features full_features(const Bvh& bvh) {
 }
 
 std::string describe(const Features& f) {
-  return std::string("front-face occlusion ") + (f.front_occlusion ? "on" : "off") + ", textures " + (f.textures ? "on" : "off") +
-         ", stack " + std::to_string(f.stack_size);
+  return std::string("front-face occlusion ") + (f.front_occlusion ? "on" : "off") + ", textures " +
+         (f.textures ? "on" : "off") + ", stack " + std::to_string(f.stack_size);
 }
 
 }  // namespace sbn::render

@@ -58,9 +58,9 @@ struct Reader {
     size_t view_end = 0, need = 0;
     if (__builtin_add_overflow(v.byteOffset, v.byteLength, &view_end) || view_end > b.data.size())
       fail("buffer view runs past its buffer");
-    if (a.count > 0 && (__builtin_mul_overflow(a.count - 1, *stride, &need) ||
-                        __builtin_add_overflow(need, element_bytes, &need) ||
-                        __builtin_add_overflow(need, a.byteOffset, &need) || need > v.byteLength))
+    if (a.count > 0 &&
+        (__builtin_mul_overflow(a.count - 1, *stride, &need) || __builtin_add_overflow(need, element_bytes, &need) ||
+         __builtin_add_overflow(need, a.byteOffset, &need) || need > v.byteLength))
       fail("accessor runs past its buffer view");
     if (a.byteOffset > v.byteLength) fail("accessor runs past its buffer view");
     return b.data.data() + v.byteOffset + a.byteOffset;
@@ -138,7 +138,8 @@ glm::mat4 node_matrix(const tinygltf::Node& n) {
   if (n.translation.size() == 3)
     m = glm::translate(m, glm::vec3(float(n.translation[0]), float(n.translation[1]), float(n.translation[2])));
   if (n.rotation.size() == 4)
-    m *= glm::mat4_cast(glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2])));
+    m *= glm::mat4_cast(
+        glm::quat(float(n.rotation[3]), float(n.rotation[0]), float(n.rotation[1]), float(n.rotation[2])));
   if (n.scale.size() == 3) m = glm::scale(m, glm::vec3(float(n.scale[0]), float(n.scale[1]), float(n.scale[2])));
   return m;
 }

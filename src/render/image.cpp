@@ -124,9 +124,12 @@ std::string encode_exr(const Image& image, bool half) {
       for (size_t i = 0; i < h.size(); ++i) h[i] = ::half(image.data[i]);
     }
     const size_t es = half ? sizeof(::half) : sizeof(float);
-    char* base = half ? reinterpret_cast<char*>(h.data()) : reinterpret_cast<char*>(const_cast<float*>(image.data.data()));
+    char* base =
+        half ? reinterpret_cast<char*>(h.data()) : reinterpret_cast<char*>(const_cast<float*>(image.data.data()));
     for (int c = 0; c < 3; ++c)
-      fb.insert(c == 0 ? "R" : c == 1 ? "G" : "B",
+      fb.insert(c == 0   ? "R"
+                : c == 1 ? "G"
+                         : "B",
                 Imf::Slice(type, base + size_t(c) * es, es * 3, es * 3 * image.width));
     file.setFrameBuffer(fb);
     file.writePixels(int(image.height));

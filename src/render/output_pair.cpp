@@ -39,7 +39,8 @@ void check_output_prefix(const std::string& prefix) {
   // A probe file tells what stat and access cannot all say (read-only mounts, ACLs).
   const std::string probe = staged_name(prefix + ".exr") + ".probe";
   int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write " + prefix + ".exr: " + std::strerror(errno) + " (directory " + dir + ")");
+  if (fd < 0)
+    throw std::runtime_error("cannot write " + prefix + ".exr: " + std::strerror(errno) + " (directory " + dir + ")");
   ::close(fd);
   ::unlink(probe.c_str());
 }

@@ -7,11 +7,9 @@
 #include <queue>
 #include <stdexcept>
 
-
 namespace sbn::render {
 
 namespace {
-
 
 // A rectangle of sub-texels [x0, x0 + w) x [y0, y0 + h) and what it sums to.
 struct Cell {
@@ -27,7 +25,8 @@ class Grid {
  public:
   Grid(const Image& env, uint32_t s) : env_(env), fw_(env.width * s), fh_(env.height * s) {
     for (uint32_t y = 0; y < fh_; ++y) {
-      double a = std::numbers::pi * y / fh_, b = std::numbers::pi * (y + 1) / fh_, c = std::numbers::pi * (y + 0.5) / fh_;
+      double a = std::numbers::pi * y / fh_, b = std::numbers::pi * (y + 1) / fh_,
+             c = std::numbers::pi * (y + 0.5) / fh_;
       row_omega_.push_back((2.0 * std::numbers::pi / fw_) * (std::cos(a) - std::cos(b)));
       row_sin_edge_.push_back(std::max(std::sin(a), std::sin(b)));
       row_v_.push_back((y + 0.5) / fh_);
@@ -91,7 +90,8 @@ glm::dvec3 bilinear_env(const Image& env, double u, double v) {
 }
 
 Quadrature environment_quadrature(const Image& env, const QuadratureParams& p) {
-  if (env.width == 0 || env.height == 0 || env.channels != 3) throw std::invalid_argument("the environment map is empty");
+  if (env.width == 0 || env.height == 0 || env.channels != 3)
+    throw std::invalid_argument("the environment map is empty");
   if (p.directions == 0) throw std::invalid_argument("the reference needs at least one direction");
   if (p.subsamples < 1 || p.subsamples > 16) throw std::invalid_argument("sub-texels per side must be 1..16");
   // Enough sub-texels that cells can split where cos or visibility vary within a texel: at
@@ -107,7 +107,8 @@ Quadrature environment_quadrature(const Image& env, const QuadratureParams& p) {
   std::priority_queue<Cell> open;
   std::vector<Cell> done;
   for (uint32_t y = 0; y < fh; y += block)
-    for (uint32_t x = 0; x < fw; x += block) open.push(grid.make(x, y, std::min(block, fw - x), std::min(block, fh - y)));
+    for (uint32_t x = 0; x < fw; x += block)
+      open.push(grid.make(x, y, std::min(block, fw - x), std::min(block, fh - y)));
   // Split the cell with the most luminance x size while the budget allows.
   while (!open.empty() && open.top().priority > 0.0) {
     Cell c = open.top();

@@ -5,10 +5,10 @@
 // (midpoint rule in u and v with each sub-texel's exact solid angle); the sub-texels are
 // then merged into at most `directions` cells, greedily splitting the cell with the most
 // luminance x angular size, so bright texels (a sun) keep their sub-texels and dim sky
-// shares directions; s grows for small maps so that cells can always split. A cell is one direction (its luminance-weighted mean) carrying the
-// cell's radiance x solid angle. With `directions` at least the sub-texel count the sum is
-// the sub-texel midpoint rule itself. Its error is measured by rendering two settings
-// (docs/rendering.md), not assumed.
+// shares directions; s grows for small maps so that cells can always split. A cell is one direction (its
+// luminance-weighted mean) carrying the cell's radiance x solid angle. With `directions` at least the sub-texel count
+// the sum is the sub-texel midpoint rule itself. Its error is measured by rendering two settings (docs/rendering.md),
+// not assumed.
 #include <cstdint>
 #include <vector>
 

@@ -92,15 +92,14 @@ Renderer::Renderer(const Device& device, const Scene& scene, const Image& enviro
     if (m.texture >= 0 && size_t(m.texture) < scene_.textures.size()) {
       const Texture& t = scene_.textures[size_t(m.texture)];
       if (t.width && t.height && t.rgba8.size() == size_t(t.width) * t.height)
-        tex = glm::uvec4(offsets[size_t(m.texture)], t.width, t.height,
-                         ri::TEXTURE_PRESENT | (t.clamp_s ? ri::TEXTURE_CLAMP_S : 0u) |
-                             (t.clamp_t ? ri::TEXTURE_CLAMP_T : 0u));
+        tex = glm::uvec4(
+            offsets[size_t(m.texture)], t.width, t.height,
+            ri::TEXTURE_PRESENT | (t.clamp_s ? ri::TEXTURE_CLAMP_S : 0u) | (t.clamp_t ? ri::TEXTURE_CLAMP_T : 0u));
     }
     mats.push_back(glm::vec4(as_float(tex.x), as_float(tex.y), as_float(tex.z), as_float(tex.w)));
   }
   buffers_->materials = upload(device, mats.data(), mats.size() * sizeof(glm::vec4));
   buffers_->texels = upload(device, texels.data(), texels.size() * 4);
-
 }
 
 void Renderer::set_environment(const Image& environment) {
@@ -129,12 +128,13 @@ RenderResult Renderer::render(const TableVariant& table, const RenderOptions& o)
   if (o.sample_count > table.n)
     throw std::invalid_argument(std::string(table.name) + " has " + std::to_string(table.n) + " points, not " +
                                 std::to_string(o.sample_count));
-  return run(table.spirv, table.spirv_bytes, o.sample_count ? o.sample_count : table.n, *table_buffer,
-             *no_quadrature, false, o);
+  return run(table.spirv, table.spirv_bytes, o.sample_count ? o.sample_count : table.n, *table_buffer, *no_quadrature,
+             false, o);
 }
 
 RenderResult Renderer::render(const Quadrature& q, const RenderOptions& o) {
-  if (o.rotate) throw std::invalid_argument("the reference's directions carry the map's radiance and cannot be rotated");
+  if (o.rotate)
+    throw std::invalid_argument("the reference's directions carry the map's radiance and cannot be rotated");
   if (q.size() == 0) throw std::invalid_argument("the reference quadrature is empty");
   // Any variant's module has the weighted path; its table goes unread.
   const TableVariant& any = table_variants().front();
@@ -156,7 +156,8 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
   const Camera& c = result.camera;
   glm::vec3 fw = glm::normalize(c.forward);
   glm::vec3 right = glm::cross(fw, c.up);
-  if (glm::length(right) < 1e-6f) right = glm::cross(fw, std::abs(fw.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
+  if (glm::length(right) < 1e-6f)
+    right = glm::cross(fw, std::abs(fw.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0));
   right = glm::normalize(right);
   glm::vec3 up = glm::cross(right, fw);
   float th = std::tan(0.5f * c.yfov);
@@ -200,7 +201,8 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
   uint32_t chunk = o.samples_per_dispatch;
   // Few directions per dispatch: lavapipe silently ends an invocation's loops after 65535
   // iterations in all (traversal steps included), which 4096 directions at 64 x 64 exceeded.
-  if (chunk == 0) chunk = uint32_t(std::clamp<size_t>((size_t(1) << 24) / pixels, 1, std::min(std::max(n, 1u), kMaxChunk)));
+  if (chunk == 0)
+    chunk = uint32_t(std::clamp<size_t>((size_t(1) << 24) / pixels, 1, std::min(std::max(n, 1u), kMaxChunk)));
   const uint32_t groups = ((o.width + ri::TILE - 1) / ri::TILE) * ((o.height + ri::TILE - 1) / ri::TILE);
   Commands cmd(device_);
   Timestamps ts(device_, 2);
@@ -227,8 +229,10 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
   }
   result.max_loop_iterations = most;
   if (most > kMaxIterations)
-    throw std::runtime_error("a pixel ran " + std::to_string(most) + " loop iterations in one dispatch (lavapipe ends loops at 65535 "
-                             "per SIMD group); use fewer samples per dispatch (" + std::to_string(chunk) + " now)");
+    throw std::runtime_error("a pixel ran " + std::to_string(most) +
+                             " loop iterations in one dispatch (lavapipe ends loops at 65535 "
+                             "per SIMD group); use fewer samples per dispatch (" +
+                             std::to_string(chunk) + " now)");
   result.image = Image(o.width, o.height, 3);
   const float* px = out.as<float>();
   for (size_t i = 0; i < pixels; ++i)

@@ -23,19 +23,19 @@ namespace sbn::render {
 
 struct RenderOptions {
   uint32_t width = 256, height = 256;
-  bool rotate = false;          // seeded random rotation of the set per pixel
-  bool global_rotation = false; // with rotate: one random rotation for the whole image
-  uint32_t seed = 1;            // rotation seed (same seed, same image)
-  float env_intensity = 1.0f;   // scales the environment
-  uint32_t samples_per_dispatch = 0;    // 0: about 2^24 / pixels, 1..64
-  uint32_t sample_count = 0;            // the table's first K points; 0: all (progressive tables: any K)
-  std::optional<Features> features;     // default: scene_features (tests force full_features)
-  std::optional<Camera> camera;         // default: the scene's, else frame_scene
+  bool rotate = false;                // seeded random rotation of the set per pixel
+  bool global_rotation = false;       // with rotate: one random rotation for the whole image
+  uint32_t seed = 1;                  // rotation seed (same seed, same image)
+  float env_intensity = 1.0f;         // scales the environment
+  uint32_t samples_per_dispatch = 0;  // 0: about 2^24 / pixels, 1..64
+  uint32_t sample_count = 0;          // the table's first K points; 0: all (progressive tables: any K)
+  std::optional<Features> features;   // default: scene_features (tests force full_features)
+  std::optional<Camera> camera;       // default: the scene's, else frame_scene
 };
 
 struct RenderResult {
-  Image image;                  // linear RGB
-  Features features;            // what the pipeline was specialised with
+  Image image;        // linear RGB
+  Features features;  // what the pipeline was specialised with
   Camera camera;
   double device_seconds = 0.0;  // sum of the dispatches' timestamp intervals
   uint32_t dispatches = 0;

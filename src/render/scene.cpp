@@ -92,7 +92,9 @@ void add_uv_sphere(Scene& s, const glm::mat4& xf, uint32_t material, uint32_t se
     float theta = std::numbers::pi_v<float> * float(r) / float(rings);
     // Exact poles: sin(float(pi)) is not 0, and near-coincident pole vertices would make
     // sliver triangles with meaningless normals.
-    float st = (r == 0 || r == rings) ? 0.0f : std::sin(theta), ct = r == 0 ? 1.0f : r == rings ? -1.0f : std::cos(theta);
+    float st = (r == 0 || r == rings) ? 0.0f : std::sin(theta), ct = r == 0       ? 1.0f
+                                                                     : r == rings ? -1.0f
+                                                                                  : std::cos(theta);
     for (uint32_t k = 0; k <= segments; ++k) {
       float phi = 2.0f * std::numbers::pi_v<float> * float(k) / float(segments);
       glm::vec3 d(st * std::cos(phi), ct, -st * std::sin(phi));
@@ -168,7 +170,8 @@ void add_cylinder(Scene& s, const glm::mat4& xf, uint32_t material, uint32_t seg
     m.vertex(glm::vec3(0.0f, y, 0.0f), n, glm::vec2(0.5f));
     for (uint32_t i = 0; i <= segments; ++i) {
       float a = 2.0f * std::numbers::pi_v<float> * float(i) / float(segments);
-      m.vertex(glm::vec3(std::cos(a), y, -std::sin(a)), n, glm::vec2(0.5f + 0.5f * std::cos(a), 0.5f + 0.5f * std::sin(a)));
+      m.vertex(glm::vec3(std::cos(a), y, -std::sin(a)), n,
+               glm::vec2(0.5f + 0.5f * std::cos(a), 0.5f + 0.5f * std::sin(a)));
     }
     for (uint32_t i = 0; i < segments; ++i) {
       if (cap)
@@ -241,11 +244,11 @@ SceneParts demo_scene_parts() {
   SceneParts d;
   d.textures.push_back(checker_texture(64, 8));
   d.materials = {
-      {glm::vec4(1.0f), 0},                          // ground: the checker texture
-      {glm::vec4(0.72f, 0.12f, 0.08f, 1.0f), -1},    // red sphere
-      {glm::vec4(0.8f, 0.8f, 0.78f, 1.0f), -1},      // white box
-      {glm::vec4(0.85f, 0.6f, 0.2f, 1.0f), -1},      // gold torus
-      {glm::vec4(0.15f, 0.3f, 0.7f, 1.0f), -1},      // blue column
+      {glm::vec4(1.0f), 0},                        // ground: the checker texture
+      {glm::vec4(0.72f, 0.12f, 0.08f, 1.0f), -1},  // red sphere
+      {glm::vec4(0.8f, 0.8f, 0.78f, 1.0f), -1},    // white box
+      {glm::vec4(0.85f, 0.6f, 0.2f, 1.0f), -1},    // gold torus
+      {glm::vec4(0.15f, 0.3f, 0.7f, 1.0f), -1},    // blue column
   };
   const glm::mat4 I(1.0f);
   auto part = [&](const char* name, auto build, vec3 t, glm::quat r, vec3 s) {
@@ -258,14 +261,19 @@ SceneParts demo_scene_parts() {
     d.parts.push_back(std::move(p));
   };
   const glm::quat none(1.0f, 0.0f, 0.0f, 0.0f);
-  part("ground", [&](Scene& m) { add_ground(m, I, 0, 15.0f); }, vec3(0.0f), none, vec3(30.0f, 1.0f, 30.0f));
-  part("sphere", [&](Scene& m) { add_uv_sphere(m, I, 1, 32, 16); }, vec3(-0.75f, 0.5f, 0.15f), none, vec3(0.5f));
-  part("box", [&](Scene& m) { add_box(m, I, 2); }, vec3(0.45f, 0.3f, 0.55f), glm::angleAxis(0.5f, vec3(0, 1, 0)),
-       vec3(0.3f));
-  part("torus", [&](Scene& m) { add_torus(m, I, 3, 0.38f, 0.12f, 32, 12); }, vec3(0.35f, 0.48f, -0.55f),
-       glm::angleAxis(1.1f, glm::normalize(vec3(1, 0, 0.3f))), vec3(1.0f));
-  part("column", [&](Scene& m) { add_cylinder(m, I, 4, 24); }, vec3(-0.25f, 0.0f, -1.05f), none,
-       vec3(0.16f, 1.3f, 0.16f));
+  part(
+      "ground", [&](Scene& m) { add_ground(m, I, 0, 15.0f); }, vec3(0.0f), none, vec3(30.0f, 1.0f, 30.0f));
+  part(
+      "sphere", [&](Scene& m) { add_uv_sphere(m, I, 1, 32, 16); }, vec3(-0.75f, 0.5f, 0.15f), none, vec3(0.5f));
+  part(
+      "box", [&](Scene& m) { add_box(m, I, 2); }, vec3(0.45f, 0.3f, 0.55f), glm::angleAxis(0.5f, vec3(0, 1, 0)),
+      vec3(0.3f));
+  part(
+      "torus", [&](Scene& m) { add_torus(m, I, 3, 0.38f, 0.12f, 32, 12); }, vec3(0.35f, 0.48f, -0.55f),
+      glm::angleAxis(1.1f, glm::normalize(vec3(1, 0, 0.3f))), vec3(1.0f));
+  part(
+      "column", [&](Scene& m) { add_cylinder(m, I, 4, 24); }, vec3(-0.25f, 0.0f, -1.05f), none,
+      vec3(0.16f, 1.3f, 0.16f));
   Camera c;
   c.position = vec3(2.9f, 2.4f, 3.6f);
   c.forward = glm::normalize(vec3(-0.15f, 0.15f, -0.2f) - c.position);

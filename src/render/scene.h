@@ -2,12 +2,12 @@
 // What the renderer draws: a world-space triangle soup with per-corner normals and texture
 // coordinates, materials (base colour factor and texture), and an optional camera.
 // glTF files become this (gltf.h); tests and the scene generator build it directly.
+#include <cstdint>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,7 +17,7 @@ namespace sbn::render {
 // 8-bit RGBA texels as stored in the file (sRGB-encoded colour; the shader decodes).
 struct Texture {
   uint32_t width = 0, height = 0;
-  std::vector<uint32_t> rgba8;  // width * height, R in the low byte
+  std::vector<uint32_t> rgba8;            // width * height, R in the low byte
   bool clamp_s = false, clamp_t = false;  // glTF wrap modes: false = REPEAT (the default)
 };
 

@@ -36,7 +36,8 @@ glm::dvec3 sun_direction(const SkyParams& p) {
 Image procedural_sky(const SkyParams& p) {
   if (p.width < 4 || p.height < 2 || p.width > 16384 || p.height > 8192)
     throw std::invalid_argument("sky size must be 4x2 .. 16384x8192");
-  if (!(p.sun_radius_deg > 0.0 && p.sun_radius_deg < 45.0)) throw std::invalid_argument("sun radius must be in (0, 45) degrees");
+  if (!(p.sun_radius_deg > 0.0 && p.sun_radius_deg < 45.0))
+    throw std::invalid_argument("sun radius must be in (0, 45) degrees");
   if (!(p.sun_elevation_deg >= -90.0 && p.sun_elevation_deg <= 90.0))
     throw std::invalid_argument("sun elevation must be in [-90, 90] degrees");
   if (p.sun_irradiance < 0.0 || p.sky_brightness < 0.0 || p.ground_brightness < 0.0)
@@ -53,12 +54,12 @@ Image procedural_sky(const SkyParams& p) {
       glm::dvec3 d = equirect_direction(u, v);
       double gamma = std::acos(std::clamp(glm::dot(d, sun), -1.0, 1.0));
       double t = std::sqrt(std::max(d.y, 0.0));
-      glm::dvec3 up = p.sky_brightness * (horizon * (1.0 - t) + zenith * t +
-                                          2.5 * std::exp(-gamma / 0.2) * sun_colour);
+      glm::dvec3 up = p.sky_brightness * (horizon * (1.0 - t) + zenith * t + 2.5 * std::exp(-gamma / 0.2) * sun_colour);
       glm::dvec3 down = p.ground_brightness * ground;
       glm::dvec3 c = glm::mix(down, up, smoothstep(-0.03, 0.0, d.y));
       double limb = 1.0 - smoothstep(0.75 * radius, radius, gamma);
-      double solid_angle = (2.0 * std::numbers::pi / p.width) * (std::numbers::pi / p.height) * std::sin(std::numbers::pi * v);
+      double solid_angle =
+          (2.0 * std::numbers::pi / p.width) * (std::numbers::pi / p.height) * std::sin(std::numbers::pi * v);
       disc_irradiance += limb * std::max(0.0, glm::dot(d, sun)) * solid_angle;
       for (int k = 0; k < 3; ++k) {
         sky.at(x, y, unsigned(k)) = float(c[k]);

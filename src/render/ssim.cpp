@@ -55,12 +55,12 @@ double ssim(const std::vector<float>& a, const std::vector<float>& b, uint32_t w
   auto mx = filter_valid(x, width, height), my = filter_valid(y, width, height);
   auto sxx = filter_valid(xx, width, height), syy = filter_valid(yy, width, height),
        sxy = filter_valid(xy, width, height);
-  const double c1 = (0.01 * dynamic_range) * (0.01 * dynamic_range), c2 = (0.03 * dynamic_range) * (0.03 * dynamic_range);
+  const double c1 = (0.01 * dynamic_range) * (0.01 * dynamic_range),
+               c2 = (0.03 * dynamic_range) * (0.03 * dynamic_range);
   double total = 0.0;
   for (size_t i = 0; i < mx.size(); ++i) {
     double vx = sxx[i] - mx[i] * mx[i], vy = syy[i] - my[i] * my[i], cxy = sxy[i] - mx[i] * my[i];
-    total += ((2.0 * mx[i] * my[i] + c1) * (2.0 * cxy + c2)) /
-             ((mx[i] * mx[i] + my[i] * my[i] + c1) * (vx + vy + c2));
+    total += ((2.0 * mx[i] * my[i] + c1) * (2.0 * cxy + c2)) / ((mx[i] * mx[i] + my[i] * my[i] + c1) * (vx + vy + c2));
   }
   return total / double(mx.size());
 }

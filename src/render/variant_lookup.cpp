@@ -27,9 +27,10 @@ const TableVariant& find_variant(const std::string& set, uint32_t n, bool buffer
   for (const TableVariant& v : table_variants()) prefixes = prefixes || (v.progressive && std::string(v.set) == set);
   for (uint32_t x : sizes) z += std::string(z.empty() ? "" : ", ") + (prefixes ? "1.." : "") + std::to_string(x);
   if (!sets.count(set)) throw std::invalid_argument("unknown point set '" + set + "' (built: " + s + ")");
-  throw std::invalid_argument("no " + set + " table with " + std::to_string(n) + " directions in this build (built: " +
-                              z + (prefixes ? "; a larger one with sbn-bake --progressive into tables/)"
-                                            : "; more with cmake -DSBN_RENDER_SIZES=...)"));
+  throw std::invalid_argument("no " + set + " table with " + std::to_string(n) +
+                              " directions in this build (built: " + z +
+                              (prefixes ? "; a larger one with sbn-bake --progressive into tables/)"
+                                        : "; more with cmake -DSBN_RENDER_SIZES=...)"));
 }
 
 }  // namespace sbn::render

@@ -11,14 +11,14 @@
 namespace sbn::render {
 
 struct TableVariant {
-  const char* name;    // "sbn_0064", "fibonacci_8192", "fibonacci_0032_buffer"
-  const char* set;     // "sbn", "fibonacci", "hammersley", "sobol", "lp", "random"
-  uint32_t n;          // directions
-  bool in_buffer;      // the shader reads the table from binding 7 (else a const array)
-  const float* xyz;    // 3 n floats: the header's points (upload for the buffer path)
+  const char* name;  // "sbn_0064", "fibonacci_8192", "fibonacci_0032_buffer"
+  const char* set;   // "sbn", "fibonacci", "hammersley", "sobol", "lp", "random"
+  uint32_t n;        // directions
+  bool in_buffer;    // the shader reads the table from binding 7 (else a const array)
+  const float* xyz;  // 3 n floats: the header's points (upload for the buffer path)
   const uint32_t* spirv;
   size_t spirv_bytes;
-  const char* header;  // the table header the shader was compiled with (absolute path)
+  const char* header;        // the table header the shader was compiled with (absolute path)
   bool progressive = false;  // every prefix is a good set: renders any sample count up to n
 };
 

@@ -54,8 +54,7 @@ glm::dvec3 rotate_by_axis(const glm::dvec3& x, const glm::dvec3& d) {
   return r / std::sqrt(glm::dot(r, r));
 }
 
-CpuSimulation::CpuSimulation(const SimParams& params, const Points& start)
-    : CpuSimulation(set_up_run(params, start)) {}
+CpuSimulation::CpuSimulation(const SimParams& params, const Points& start) : CpuSimulation(set_up_run(params, start)) {}
 
 CpuSimulation::CpuSimulation(RunSetup setup)
     : p_(setup.params),

@@ -16,8 +16,7 @@ namespace sbn {
 // acceleration_cap(params)). Pairs with |x_j x x_i|^2 <= kMinSin2 (the particle itself,
 // coincident or antipodal points) have no usable axis and contribute nothing.
 std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs,
-                                          double cap = std::numeric_limits<double>::infinity(),
-                                          double antipode = 0.0);
+                                          double cap = std::numeric_limits<double>::infinity(), double antipode = 0.0);
 
 // Rotates x about the axis d by the angle |d| (Rodrigues, with series for sin and cos so
 // the shader and the twin agree), then renormalises.

@@ -2,8 +2,8 @@
 
 #include <lbfgs.h>
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -24,7 +24,8 @@ struct Problem {
 
 // f(y) = 2 - (1/N^2) sum_ij |x_i - x_j| with x = y / |y|; df/dy = (I - x x^T) df/dx / |y|.
 // The 2 keeps f positive (about 2/3), as liblbfgs's relative-decrease test needs.
-lbfgsfloatval_t evaluate(void* instance, const lbfgsfloatval_t* y, lbfgsfloatval_t* g, const int, const lbfgsfloatval_t) {
+lbfgsfloatval_t evaluate(void* instance, const lbfgsfloatval_t* y, lbfgsfloatval_t* g, const int,
+                         const lbfgsfloatval_t) {
   auto& pr = *static_cast<Problem*>(instance);
   std::vector<double> len(pr.n);
   for (size_t i = 0; i < pr.n; ++i) {
@@ -104,7 +105,8 @@ DescentResult descend_energy(const Points& start, const DescentSettings& s) {
     auto* c = static_cast<Count*>(inst);
     c->iterations = uint32_t(k);
     // f = 2 - sum / N^2 and E^2 = 4/3 - sum / N^2.
-    if (c->settings->on_iteration) c->settings->on_iteration(uint32_t(k), std::sqrt(std::max(0.0, fx - 2.0 / 3.0)), since(c->t0));
+    if (c->settings->on_iteration)
+      c->settings->on_iteration(uint32_t(k), std::sqrt(std::max(0.0, fx - 2.0 / 3.0)), since(c->t0));
     return 0;
   };
   lbfgsfloatval_t f = 0;

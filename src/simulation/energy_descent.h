@@ -23,12 +23,12 @@ struct DescentSettings {
 };
 
 struct DescentResult {
-  Points points;                  // unit vectors
-  uint32_t iterations = 0;        // L-BFGS iterations
-  uint32_t evaluations = 0;       // energy + gradient evaluations
-  std::string stop;               // "converged", "iteration-limit" or "precision-limit"
+  Points points;             // unit vectors
+  uint32_t iterations = 0;   // L-BFGS iterations
+  uint32_t evaluations = 0;  // energy + gradient evaluations
+  std::string stop;          // "converged", "iteration-limit" or "precision-limit"
   double energy_before = 0, energy_after = 0;
-  double gradient_rms = 0;        // rms tangential gradient of E^2 per point, at the end
+  double gradient_rms = 0;  // rms tangential gradient of E^2 per point, at the end
   double seconds = 0;
 };
 

@@ -70,8 +70,7 @@ GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, cons
 
 // Every member from n_ on may rely on a valid setup: set_up_run() has run, and checked_n()
 // runs before the first buffer.
-GpuSimulation::GpuSimulation(const Device& device, RunSetup setup, uint32_t iterations_per_submit,
-                             Summation summation)
+GpuSimulation::GpuSimulation(const Device& device, RunSetup setup, uint32_t iterations_per_submit, Summation summation)
     : device_(device),
       p_(setup.params),
       n_(checked_n(device, setup.start.size())),

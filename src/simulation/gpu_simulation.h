@@ -35,8 +35,8 @@ class GpuSimulation : public Simulation {
   // set_up_run() and the device's limits first, so bad parameters or starts throw before
   // any buffer or pipeline exists (degenerate starts are jittered). Then uploads the start
   // and computes the initial accelerations (velocities start at 0).
-  GpuSimulation(const Device& device, const SimParams& params, const Points& start,
-                uint32_t iterations_per_submit = 64, Summation summation = Summation::BlockedKahan);
+  GpuSimulation(const Device& device, const SimParams& params, const Points& start, uint32_t iterations_per_submit = 64,
+                Summation summation = Summation::BlockedKahan);
   RunResult run(uint32_t iterations) override;
   Points positions() const override;
   std::vector<glm::dvec3> accelerations() const override;

@@ -68,8 +68,6 @@ void validate(const SimParams& p, uint32_t n) {
 
 double acceleration_cap(const SimParams& p) { return kAccelCapSteps * p.max_step / (p.dt * p.dt); }
 
-std::string_view stop_reason_name(StopReason r) {
-  return r == StopReason::Converged ? "converged" : "iteration-limit";
-}
+std::string_view stop_reason_name(StopReason r) { return r == StopReason::Converged ? "converged" : "iteration-limit"; }
 
 }  // namespace sbn

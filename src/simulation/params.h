@@ -23,10 +23,10 @@ Law parse_law(std::string_view text);
 
 struct SimParams {
   Law law = Law::InverseSquare;
-  double qs = 0.0;          // charge; 0 = default_qs(N, law)
-  double dt = 1e-3;         // time step (the paper does not give one)
-  double max_step = 1.6e-3; // D: max angular displacement per iteration, rad
-  double damping = 0.95;    // S: velocity kept per iteration
+  double qs = 0.0;           // charge; 0 = default_qs(N, law)
+  double dt = 1e-3;          // time step (the paper does not give one)
+  double max_step = 1.6e-3;  // D: max angular displacement per iteration, rad
+  double damping = 0.95;     // S: velocity kept per iteration
   // Stop once no particle moved more than this (rad) in one iteration; 0 = never.
   double tolerance = 0.0;
   // Inverse-square law only: pairs within this radius (in sin theta) of the antipode get
@@ -90,8 +90,8 @@ std::string_view stop_reason_name(StopReason r);
 struct RunResult {
   uint32_t iterations = 0;
   StopReason reason = StopReason::IterationLimit;
-  double last_max_step = 0.0;     // rad, max displacement in the last iteration run
-  double device_seconds = 0.0;    // time measured on the device (timestamps) or CPU
+  double last_max_step = 0.0;   // rad, max displacement in the last iteration run
+  double device_seconds = 0.0;  // time measured on the device (timestamps) or CPU
 };
 
 }  // namespace sbn

@@ -1,8 +1,8 @@
 #include "simulation/progressive_build.h"
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -81,8 +81,8 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
     }
     ProgressiveResult r = descend_progressive(b.points, prefix_weights(n, o.weights), settings);
     b.points = std::move(r.points);
-    ProgressiveLevel l{n, r.iterations, r.evaluations, "final pass: " + r.stop, r.objective_before, r.objective_after,
-                       r.seconds};
+    ProgressiveLevel l{
+        n, r.iterations, r.evaluations, "final pass: " + r.stop, r.objective_before, r.objective_after, r.seconds};
     b.levels.push_back(l);
   }
   b.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

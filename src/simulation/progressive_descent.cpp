@@ -8,9 +8,9 @@
 #include <stdexcept>
 
 #include "metrics/energy.h"
-#include "util/conjectured_optimum.h"
 #include "metrics/prefix_energy.h"
 #include "simulation/chord_sum.h"
+#include "util/conjectured_optimum.h"
 
 namespace sbn {
 
@@ -53,7 +53,8 @@ struct Problem {
   }
 };
 
-lbfgsfloatval_t evaluate(void* instance, const lbfgsfloatval_t* y, lbfgsfloatval_t* g, const int, const lbfgsfloatval_t) {
+lbfgsfloatval_t evaluate(void* instance, const lbfgsfloatval_t* y, lbfgsfloatval_t* g, const int,
+                         const lbfgsfloatval_t) {
   auto& pr = *static_cast<Problem*>(instance);
   std::vector<double> len(pr.n);
   for (size_t i = 0; i < pr.n; ++i) {

@@ -27,14 +27,14 @@ struct ProgressiveSettings {
   uint32_t max_iterations = 3000;
   double objective_stall = 1e-9;  // stop once 10 iterations lowered the objective by less, relative
   uint32_t memory = 30;
-  uint32_t frozen = 0;  // the first `frozen` points stay where they are
+  uint32_t frozen = 0;                                         // the first `frozen` points stay where they are
   std::function<void(uint32_t, double, double)> on_iteration;  // (iteration, objective, seconds)
 };
 
 struct ProgressiveResult {
   Points points;
   uint32_t iterations = 0, evaluations = 0;
-  std::string stop;  // "converged", "iteration-limit" or "precision-limit"
+  std::string stop;                                  // "converged", "iteration-limit" or "precision-limit"
   double objective_before = 0, objective_after = 0;  // sum_k w_k (E_k/E*_k)^2 / sum_k w_k
   double seconds = 0;
 };

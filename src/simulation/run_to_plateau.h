@@ -17,9 +17,9 @@ struct PlateauRule {
 };
 
 struct PlateauRun {
-  RunResult run;                       // iterations and device time summed over the chunks
+  RunResult run;                         // iterations and device time summed over the chunks
   std::string stop = "iteration-limit";  // or "converged" (step tolerance) or "plateau"
-  double energy = 0;                   // E_N at the end
+  double energy = 0;                     // E_N at the end
 };
 
 template <class Simulation>

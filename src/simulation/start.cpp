@@ -92,8 +92,8 @@ glm::dvec3 jitter_point(const glm::dvec3& x, double r, uint32_t round, uint32_t 
   } while (u * u + v * v > 1.0);
   // Tangent basis: the coordinate axis least aligned with x, made orthogonal to it.
   glm::dvec3 ax = std::abs(x.x) <= std::abs(x.y) && std::abs(x.x) <= std::abs(x.z) ? glm::dvec3(1, 0, 0)
-                  : std::abs(x.y) <= std::abs(x.z)                               ? glm::dvec3(0, 1, 0)
-                                                                                 : glm::dvec3(0, 0, 1);
+                  : std::abs(x.y) <= std::abs(x.z)                                 ? glm::dvec3(0, 1, 0)
+                                                                                   : glm::dvec3(0, 0, 1);
   glm::dvec3 e1 = glm::cross(x, ax);
   e1 /= std::sqrt(glm::dot(e1, e1));
   glm::dvec3 e2 = glm::cross(x, e1);

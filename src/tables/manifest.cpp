@@ -28,7 +28,9 @@ using nlohmann::json;
 
 namespace {
 
-json file_ref(const std::string& file, const std::string& bytes) { return {{"file", file}, {"sha256", sha256_hex(bytes)}}; }
+json file_ref(const std::string& file, const std::string& bytes) {
+  return {{"file", file}, {"sha256", sha256_hex(bytes)}};
+}
 
 void check_text(const std::string& what, const std::string& s) {
   if (s.empty()) throw std::invalid_argument(what + " is empty");
@@ -318,8 +320,7 @@ void verify_header_macros(const std::string& header, const ManifestEntry& e, con
     if (!ok) return bad("bad or missing " + M + half);
     halves = halves << 32 | h;
   }
-  if (halves != t.checksum)
-    bad(M + "_CHECKSUM_HI/_LO give " + hex(halves, 16) + ", .bin has " + hex(t.checksum, 16));
+  if (halves != t.checksum) bad(M + "_CHECKSUM_HI/_LO give " + hex(halves, 16) + ", .bin has " + hex(t.checksum, 16));
   // GLSL: both paths, the const array (IN_BUFFER 0) and the storage buffer (IN_BUFFER 1),
   // each with its POINT(i); the buffer path also declares BUFFER.
   for (const char* path : {"0", "1"})
@@ -354,10 +355,12 @@ void verify_entry(int dirfd, const ManifestEntry& e, std::vector<std::string>& o
   }
   const LoadedTable& t = load.table;
   if (t.n != e.n) out.push_back(e.bin + ": N is " + std::to_string(t.n) + ", manifest says " + std::to_string(e.n));
-  if (t.qs != e.qs) out.push_back(e.bin + ": qs is " + double_literal(t.qs) + ", manifest says " + double_literal(e.qs));
+  if (t.qs != e.qs)
+    out.push_back(e.bin + ": qs is " + double_literal(t.qs) + ", manifest says " + double_literal(e.qs));
   if (encoding_name(t.encoding) != e.encoding) out.push_back(e.bin + ": encoding differs from the manifest's");
   if (bool(t.flags & kTableFlagProgressive) != e.progressive)
-    out.push_back(e.bin + (e.progressive ? ": not flagged progressive, manifest says it is" : ": flagged progressive, manifest says it is not"));
+    out.push_back(e.bin + (e.progressive ? ": not flagged progressive, manifest says it is"
+                                         : ": flagged progressive, manifest says it is not"));
   if (t.checksum != e.checksum)
     out.push_back(e.bin + ": checksum " + hex(t.checksum, 16) + ", manifest says " + hex(e.checksum, 16));
   try {
@@ -370,7 +373,8 @@ void verify_entry(int dirfd, const ManifestEntry& e, std::vector<std::string>& o
     out.push_back(e.header + ": sha256 mismatch: manifest says " + e.header_sha256 + ", file has " + got);
   try {
     HeaderFacts h = parse_table_header(header, e.name);
-    if (h.n != t.n) out.push_back(e.header + ": N define is " + std::to_string(h.n) + ", .bin has " + std::to_string(t.n));
+    if (h.n != t.n)
+      out.push_back(e.header + ": N define is " + std::to_string(h.n) + ", .bin has " + std::to_string(t.n));
     if (h.checksum != t.checksum)
       out.push_back(e.header + ": CHECKSUM define is " + hex(h.checksum, 16) + ", .bin has " + hex(t.checksum, 16));
     if (h.xyz.size() != t.xyz.size() || std::memcmp(h.xyz.data(), t.xyz.data(), t.xyz.size() * sizeof(float)) != 0)
@@ -398,7 +402,8 @@ std::vector<std::string> verify_manifest(const std::string& manifest_path) {
   int dirfd = -1;
   try {
     dirfd = open_directory_of(manifest_path);
-    m = parse_manifest(read_listed_file(dirfd, std::filesystem::path(manifest_path).filename().string(), kMaxTextBytes));
+    m = parse_manifest(
+        read_listed_file(dirfd, std::filesystem::path(manifest_path).filename().string(), kMaxTextBytes));
   } catch (const std::exception& e) {
     if (dirfd >= 0) ::close(dirfd);
     return {e.what()};  // the caller names the manifest
@@ -406,7 +411,8 @@ std::vector<std::string> verify_manifest(const std::string& manifest_path) {
   Fd guard{dirfd};
   std::set<std::string> names;
   for (const ManifestEntry& e : m.tables) {
-    if (!names.insert(e.name).second) out.push_back(std::string(kManifestName) + ": table '" + e.name + "' listed twice");
+    if (!names.insert(e.name).second)
+      out.push_back(std::string(kManifestName) + ": table '" + e.name + "' listed twice");
     verify_entry(dirfd, e, out);
   }
   try {

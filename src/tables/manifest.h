@@ -45,7 +45,7 @@ struct ManifestEntry {
   std::string name, law, encoding, command, tool_version;
   uint32_t n = 0;
   double qs = 0, energy = 0, energy_ratio = 0;
-  uint64_t checksum = 0;  // FNV-1a 64 of the .bin payload
+  uint64_t checksum = 0;     // FNV-1a 64 of the .bin payload
   bool progressive = false;  // "progressive": true; absent means false
   std::string bin, bin_sha256, header, header_sha256;
   nlohmann::json tuning;

@@ -14,7 +14,9 @@ std::string table_name(const std::string& set, uint32_t n) {
   return set + buf;
 }
 
-std::string table_name(const Table& table) { return table.name.empty() ? table_name(table.progressive ? "sbn_progressive" : "sbn", table.n) : table.name; }
+std::string table_name(const Table& table) {
+  return table.name.empty() ? table_name(table.progressive ? "sbn_progressive" : "sbn", table.n) : table.name;
+}
 
 const char* encoding_name(Encoding encoding) { return encoding == Encoding::Oct32 ? "oct32" : "float32"; }
 
@@ -39,7 +41,9 @@ bool printable(const std::string& s) {
 }  // namespace
 
 void validate_table(const Table& t) {
-  auto bad = [&](const std::string& what) { throw std::invalid_argument("table N = " + std::to_string(t.n) + ": " + what); };
+  auto bad = [&](const std::string& what) {
+    throw std::invalid_argument("table N = " + std::to_string(t.n) + ": " + what);
+  };
   if (t.n == 0 || t.n > kTableMaxN) bad("N is out of range 1.." + std::to_string(kTableMaxN));
   if (t.xyz.size() != size_t(t.n) * 3) bad("xyz has " + std::to_string(t.xyz.size()) + " floats, expected 3N");
   if (!std::isfinite(t.qs) || t.qs < 0) bad("qs is not a finite non-negative number");

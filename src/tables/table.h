@@ -14,9 +14,9 @@ struct Table {
   double energy = 0.0;  // eq. 4 energy of the stored points
   std::string law;      // force law name, e.g. "inverse-square"
   Encoding encoding = Encoding::Float32;
-  std::vector<float> xyz;  // 3n floats, unit vectors
-  std::string name;        // file stem and symbol prefix; empty = table_name("sbn", n)
-                           // or, progressive, table_name("sbn_progressive", n)
+  std::vector<float> xyz;    // 3n floats, unit vectors
+  std::string name;          // file stem and symbol prefix; empty = table_name("sbn", n)
+                             // or, progressive, table_name("sbn_progressive", n)
   bool progressive = false;  // every prefix is a good set of its own size (docs/progressive.md)
 };
 

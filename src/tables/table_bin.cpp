@@ -55,6 +55,8 @@ uint64_t table_checksum(const Table& t) {
   return fnv1a64(payload.data(), payload.size());
 }
 
-void write_table_bin(const std::string& path, const Table& table) { write_file_atomically(path, encode_table_bin(table)); }
+void write_table_bin(const std::string& path, const Table& table) {
+  write_file_atomically(path, encode_table_bin(table));
+}
 
 }  // namespace sbn

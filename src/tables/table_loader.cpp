@@ -111,8 +111,10 @@ void decode_oct32(uint32_t code, float out[3]) {
 
 TableLoad parse_table(const void* data, size_t size) {
   const uint8_t* p = static_cast<const uint8_t*>(data);
-  if (size < 4) return fail(TableError::Truncated, "truncated: file has " + bytes_text(size) + ", too short for the magic");
-  if (std::memcmp(p, kTableMagic, 4) != 0) return fail(TableError::BadMagic, "bad magic: not an sbn table (expected \"SBNT\")");
+  if (size < 4)
+    return fail(TableError::Truncated, "truncated: file has " + bytes_text(size) + ", too short for the magic");
+  if (std::memcmp(p, kTableMagic, 4) != 0)
+    return fail(TableError::BadMagic, "bad magic: not an sbn table (expected \"SBNT\")");
   if (size < 12) return fail(TableError::Truncated, "truncated: file has " + bytes_text(size) + ", header needs 56");
   uint32_t marker = u32_at(p + 8);
   if (marker != kTableEndianMarker)
@@ -126,14 +128,14 @@ TableLoad parse_table(const void* data, size_t size) {
     return fail(TableError::Truncated, "truncated: file has " + bytes_text(size) + ", header needs 56");
   uint64_t header_sum = fnv1a64(p, 48), stored_header_sum = u64_at(p + 48);
   if (header_sum != stored_header_sum)
-    return fail(TableError::HeaderChecksumMismatch, "header checksum mismatch: stored " + hex64(stored_header_sum) +
-                                                        ", computed " + hex64(header_sum));
+    return fail(TableError::HeaderChecksumMismatch,
+                "header checksum mismatch: stored " + hex64(stored_header_sum) + ", computed " + hex64(header_sum));
   uint32_t encoding = u32_at(p + 12), n = u32_at(p + 16), flags = u32_at(p + 20);
   size_t per_point = bytes_per_point(encoding);
   if (per_point == 0) return fail(TableError::UnsupportedEncoding, "unsupported encoding " + std::to_string(encoding));
   if ((flags & ~kTableKnownFlags) != 0)
-    return fail(TableError::BadReserved, "flags field is " + hex32(flags) + ": unknown bits (known: " +
-                                             hex32(kTableKnownFlags) + ", progressive)");
+    return fail(TableError::BadReserved, "flags field is " + hex32(flags) +
+                                             ": unknown bits (known: " + hex32(kTableKnownFlags) + ", progressive)");
   if (n == 0 || n > kTableMaxN)
     return fail(TableError::BadCount, "N = " + std::to_string(n) + " is out of range 1.." + std::to_string(kTableMaxN));
   double qs = f64_at(p + 24);
@@ -144,18 +146,21 @@ TableLoad parse_table(const void* data, size_t size) {
   }
   uint64_t payload_bytes = u64_at(p + 32);
   if (payload_bytes != uint64_t(n) * per_point)
-    return fail(TableError::SizeMismatch, "size mismatch: payload is " + std::to_string(payload_bytes) + " bytes, N = " +
-                                              std::to_string(n) + " needs " + std::to_string(uint64_t(n) * per_point));
+    return fail(TableError::SizeMismatch, "size mismatch: payload is " + std::to_string(payload_bytes) +
+                                              " bytes, N = " + std::to_string(n) + " needs " +
+                                              std::to_string(uint64_t(n) * per_point));
   size_t expected = kTableHeaderBytes + size_t(payload_bytes);
   if (size < expected)
-    return fail(TableError::Truncated, "truncated: file has " + bytes_text(size) + ", header says " + std::to_string(expected));
+    return fail(TableError::Truncated,
+                "truncated: file has " + bytes_text(size) + ", header says " + std::to_string(expected));
   if (size > expected)
-    return fail(TableError::TrailingBytes, "trailing bytes: file has " + bytes_text(size) + ", header says " +
-                                               std::to_string(expected));
+    return fail(TableError::TrailingBytes,
+                "trailing bytes: file has " + bytes_text(size) + ", header says " + std::to_string(expected));
   const uint8_t* payload = p + kTableHeaderBytes;
   uint64_t sum = fnv1a64(payload, size_t(payload_bytes)), stored_sum = u64_at(p + 40);
   if (sum != stored_sum)
-    return fail(TableError::ChecksumMismatch, "checksum mismatch: stored " + hex64(stored_sum) + ", computed " + hex64(sum));
+    return fail(TableError::ChecksumMismatch,
+                "checksum mismatch: stored " + hex64(stored_sum) + ", computed " + hex64(sum));
 
   TableLoad r;
   LoadedTable& t = r.table;
@@ -177,7 +182,8 @@ TableLoad parse_table(const void* data, size_t size) {
     if (!(std::fabs(len - 1.0) <= kTableUnitTolerance)) {  // also catches NaN and inf
       char buf[64];
       std::snprintf(buf, sizeof buf, "%.9g", len);
-      return fail(TableError::NotUnitVector, "point " + std::to_string(i) + " is not a unit vector (length " + buf + ")");
+      return fail(TableError::NotUnitVector,
+                  "point " + std::to_string(i) + " is not a unit vector (length " + buf + ")");
     }
   }
   return r;

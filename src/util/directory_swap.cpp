@@ -111,8 +111,10 @@ bool same_bytes(const fs::path& file, const std::string& bytes) {
   for (size_t done = 0; same && done < got.size();) {
     ssize_t r = ::read(fd, got.data() + done, got.size() - done);
     if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) same = false;
-    else done += size_t(r);
+    if (r <= 0)
+      same = false;
+    else
+      done += size_t(r);
   }
   ::close(fd);
   return same && got == bytes;
@@ -120,7 +122,8 @@ bool same_bytes(const fs::path& file, const std::string& bytes) {
 
 void write_new_file(const fs::path& path, const std::string& bytes) {
   int fd = -1;
-  if (int e = step("create", path, [&] { return fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644); }))
+  if (int e = step("create", path,
+                   [&] { return fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644); }))
     fail("cannot create", path, e);
   auto close_and_fail = [&](const char* what, int err) {
     ::close(fd);
@@ -162,9 +165,11 @@ void check_directory_replaceable(const std::string& dir) {
   if (ec) throw std::runtime_error("cannot create directory '" + dir + "': " + ec.message());
   Place p = place_of(dir);
   struct stat d, up;
-  if (::stat(p.dir.c_str(), &d) != 0 || !S_ISDIR(d.st_mode)) throw std::runtime_error("'" + dir + "' is not a directory");
+  if (::stat(p.dir.c_str(), &d) != 0 || !S_ISDIR(d.st_mode))
+    throw std::runtime_error("'" + dir + "' is not a directory");
   if (::stat(p.parent.c_str(), &up) != 0 || up.st_dev != d.st_dev)
-    throw std::runtime_error("'" + dir + "' is a mount point; the table set is replaced through a sibling "
+    throw std::runtime_error("'" + dir +
+                             "' is a mount point; the table set is replaced through a sibling "
                              "directory, so it cannot be the root of a file system");
   if (::access(p.dir.c_str(), W_OK) != 0) throw std::runtime_error("cannot write to directory '" + dir + "'");
   if (::access(p.parent.c_str(), W_OK) != 0)
@@ -226,7 +231,8 @@ void replace_directory_files(const std::string& dir, const std::map<std::string,
   try {
     fsync_path("fsync-parent", p.parent);
   } catch (const std::exception& e) {
-    throw std::runtime_error(std::string("the new set is in place in '") + dir + "' but may not be on disk: " + e.what());
+    throw std::runtime_error(std::string("the new set is in place in '") + dir +
+                             "' but may not be on disk: " + e.what());
   }
   if (fault_at("remove-old", p.stage.c_str()) == 0) {
     try {

@@ -9,7 +9,7 @@ namespace sbn {
 // with, as if the system call had returned it. It may also end the process (a kill).
 using FaultHook = int (*)(const char* step, const char* file);
 
-void set_fault_hook(FaultHook hook);  // nullptr turns injection off
+void set_fault_hook(FaultHook hook);               // nullptr turns injection off
 int fault_at(const char* step, const char* file);  // 0 when no hook is set
 
 }  // namespace sbn

@@ -6,13 +6,13 @@
 #include <map>
 
 #include "metrics/energy.h"
+#include "metrics/prefix_energy.h"
 #include "metrics/structure.h"
 #include "sets/basic_sets.h"
-#include "metrics/prefix_energy.h"
 #include "simulation/energy_descent.h"
 #include "tables/manifest.h"
-#include "util/conjectured_optimum.h"
 #include "tables/table_loader.h"
+#include "util/conjectured_optimum.h"
 
 namespace sbn {
 namespace {
@@ -31,8 +31,8 @@ Points points_of(const ManifestEntry& e) {
 TEST(CommittedTables, EverySizeIsBelowTheTableItReplaced) {
   // tables/ as of commit 359ac55 (Fibonacci warm starts above N = 1024, no eq. 4 descent).
   // N = 32 was already within 1e-7 of the best minimum found; matching it counts there.
-  const std::map<uint32_t, double> before = {{32, 6.684540e-2},  {64, 3.973047e-2},   {128, 2.357994e-2},
-                                             {256, 1.400907e-2}, {512, 8.324399e-3},  {1024, 4.948395e-3},
+  const std::map<uint32_t, double> before = {{32, 6.684540e-2},   {64, 3.973047e-2},  {128, 2.357994e-2},
+                                             {256, 1.400907e-2},  {512, 8.324399e-3}, {1024, 4.948395e-3},
                                              {2048, 2.940812e-3}, {4096, 1.748306e-3}};
   Manifest m = read_manifest(kDir + "/manifest.json");
   for (const auto& [n, e_before] : before) {
@@ -91,8 +91,10 @@ TEST(CommittedTables, ProgressivePrefixes) {
   std::map<uint32_t, double> standalone;
   const ManifestEntry* prog = nullptr;
   for (const auto& e : m.tables) {
-    if (e.progressive) prog = &e;
-    else standalone[e.n] = e.energy;
+    if (e.progressive)
+      prog = &e;
+    else
+      standalone[e.n] = e.energy;
   }
   ASSERT_NE(prog, nullptr) << "tables/ has no progressive table";
   Points p = points_of(*prog);

@@ -25,7 +25,9 @@ void put_u64(uint8_t* p, uint64_t v) {
   put_u32(p, uint32_t(v));
   put_u32(p + 4, uint32_t(v >> 32));
 }
-uint32_t u32_at(const uint8_t* p) { return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24; }
+uint32_t u32_at(const uint8_t* p) {
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
 
 }  // namespace
 

@@ -47,10 +47,11 @@ TEST_P(Extremes, TinyAndHugeChargeAndTimeStep) {
     RunResult rc = t.run(300);
     double ng, nc;
     bool okg = hard::all_finite_unit(g.positions(), 1e-6, &ng), okc = hard::all_finite_unit(t.positions(), 1e-12, &nc);
-    std::printf("[ measure ] law=%s qs=%g dt=%g: gpu %u iterations (%s), last step %.2e, max||x|-1| %.1e; cpu %u (%s)\n",
-                std::string(law_name(p.law)).c_str(), c.qs, c.dt, rg.iterations,
-                std::string(stop_reason_name(rg.reason)).c_str(), rg.last_max_step, ng, rc.iterations,
-                std::string(stop_reason_name(rc.reason)).c_str());
+    std::printf(
+        "[ measure ] law=%s qs=%g dt=%g: gpu %u iterations (%s), last step %.2e, max||x|-1| %.1e; cpu %u (%s)\n",
+        std::string(law_name(p.law)).c_str(), c.qs, c.dt, rg.iterations,
+        std::string(stop_reason_name(rg.reason)).c_str(), rg.last_max_step, ng, rc.iterations,
+        std::string(stop_reason_name(rc.reason)).c_str());
     EXPECT_TRUE(okg) << "qs " << c.qs << " dt " << c.dt;
     EXPECT_TRUE(okc) << "qs " << c.qs << " dt " << c.dt;
     EXPECT_TRUE(finite(g.accelerations()));
@@ -115,9 +116,10 @@ TEST_P(Extremes, HundredThousandIterations) {
       c_rise = std::max(c_rise, (ec - c_first) / c_first);
     }
   }
-  std::printf("[ measure ] law=%s N=%u, 100k iterations: largest rise of E after 10k: gpu %.2e, cpu %.2e (relative); "
-              "max||x|-1| gpu %.1e cpu %.1e\n",
-              std::string(law_name(p.law)).c_str(), n, g_rise, c_rise, g_norm, c_norm);
+  std::printf(
+      "[ measure ] law=%s N=%u, 100k iterations: largest rise of E after 10k: gpu %.2e, cpu %.2e (relative); "
+      "max||x|-1| gpu %.1e cpu %.1e\n",
+      std::string(law_name(p.law)).c_str(), n, g_rise, c_rise, g_norm, c_norm);
   EXPECT_EQ(total_g, 100000u);
   EXPECT_EQ(total_c, 100000u);
   EXPECT_LT(g_rise, 1e-8);   // float32 positions wobble at their resolution

@@ -33,8 +33,7 @@ inline std::vector<double> ideal_pair_dots(uint32_t n) {
 inline std::vector<double> pair_dots(const Points& x) {
   std::vector<double> d;
   for (size_t i = 0; i < x.size(); ++i)
-    for (size_t j = i + 1; j < x.size(); ++j)
-      d.push_back(glm::dot(glm::normalize(x[i]), glm::normalize(x[j])));
+    for (size_t j = i + 1; j < x.size(); ++j) d.push_back(glm::dot(glm::normalize(x[i]), glm::normalize(x[j])));
   std::sort(d.begin(), d.end());
   return d;
 }
@@ -86,17 +85,22 @@ inline float shader_atan2(float s, float c) {
   float ac = std::abs(c);
   float t = std::min(s, ac) / std::max(s, ac);
   float t2 = t * t;
-  float p = t * (1.0f + t2 * (-0.3333314528f + t2 * (0.1999355085f + t2 * (-0.1420889944f + t2 * (0.1065626393f +
-            t2 * (-0.0752896400f + t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
+  float p =
+      t * (1.0f + t2 * (-0.3333314528f +
+                        t2 * (0.1999355085f +
+                              t2 * (-0.1420889944f +
+                                    t2 * (0.1065626393f +
+                                          t2 * (-0.0752896400f +
+                                                t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
   float r = s > ac ? 1.5707963268f - p : p;
   return c < 0.0f ? std::numbers::pi_v<float> - r : r;
 }
 
 struct AngleErrors {
-  double reference;     // angle between the two float32 vectors, in double
-  double acos_dot;      // float32 acos(dot)
-  double atan2_plain;   // float32 atan2(|x_j x x_i|, dot), cross of the vectors themselves
-  double atan2_exact;   // float32 atan2(|(x_j - x_i) x x_i|, dot): what accel.comp does
+  double reference;    // angle between the two float32 vectors, in double
+  double acos_dot;     // float32 acos(dot)
+  double atan2_plain;  // float32 atan2(|x_j x x_i|, dot), cross of the vectors themselves
+  double atan2_exact;  // float32 atan2(|(x_j - x_i) x x_i|, dot): what accel.comp does
 };
 
 // Angles of the pair (a, b), both already float32.

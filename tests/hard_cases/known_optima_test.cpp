@@ -55,10 +55,10 @@ TEST_P(KnownOptima, DeviceAndTwinReachThePairDots) {
     Points g = run_gpu(device(), random_points(c.n, seed), &rg);
     Points x = run_cpu(random_points(c.n, seed), &rc);
     double eg = hard::dot_error(g), ec = hard::dot_error(x);
-    std::printf("[ measure ] %s N=%u seed %llu: max |dot - ideal| gpu %.2e (%u iterations, %s) cpu twin %.2e (%u, %s)\n",
-                c.name, c.n, (unsigned long long)seed, eg, rg.iterations,
-                std::string(stop_reason_name(rg.reason)).c_str(), ec, rc.iterations,
-                std::string(stop_reason_name(rc.reason)).c_str());
+    std::printf(
+        "[ measure ] %s N=%u seed %llu: max |dot - ideal| gpu %.2e (%u iterations, %s) cpu twin %.2e (%u, %s)\n",
+        c.name, c.n, (unsigned long long)seed, eg, rg.iterations, std::string(stop_reason_name(rg.reason)).c_str(), ec,
+        rc.iterations, std::string(stop_reason_name(rc.reason)).c_str());
     EXPECT_LT(eg, kGpuDotTol) << "seed " << seed;
     EXPECT_LT(ec, kCpuDotTol) << "seed " << seed;
     EXPECT_TRUE(hard::all_finite_unit(g, 1e-6));
@@ -69,8 +69,8 @@ TEST_P(KnownOptima, DeviceAndTwinReachThePairDots) {
 INSTANTIATE_TEST_SUITE_P(TinyN, KnownOptima,
                          ::testing::Values(Case{2, {1, 2, 3}, "antipodal"}, Case{3, {1, 2, 3}, "great-circle triangle"},
                                            Case{4, {3, 5, 6}, "tetrahedron"},
-                                           Case{5, {1, 2, 3}, "triangular bipyramid"},
-                                           Case{6, {1, 2, 3}, "octahedron"}, Case{12, {1, 2, 3}, "icosahedron"}),
+                                           Case{5, {1, 2, 3}, "triangular bipyramid"}, Case{6, {1, 2, 3}, "octahedron"},
+                                           Case{12, {1, 2, 3}, "icosahedron"}),
                          [](const auto& info) {
                            std::string name = "N";
                            name += std::to_string(info.param.n);  // (GCC 12 warns on "N" + string)
@@ -126,11 +126,12 @@ TEST_F(TinyN, OldDefaultsChatterAtTheClampNewOnesConverge) {
   now.tolerance = 1e-7;
   CpuSimulation b(now, random_points(6, 1));
   RunResult rb = b.run(6000);
-  std::printf("[ measure ] N=6 seed 1: qs %.1f, no rounding: %s, last step %.2e, dot error %.2e; defaults (qs %.0f, "
-              "radius %.1e): %s after %u iterations, dot error %.2e\n",
-              old.qs, std::string(stop_reason_name(ra.reason)).c_str(), ra.last_max_step,
-              hard::dot_error(a.positions()), b.qs(), b.antipode(), std::string(stop_reason_name(rb.reason)).c_str(),
-              rb.iterations, hard::dot_error(b.positions()));
+  std::printf(
+      "[ measure ] N=6 seed 1: qs %.1f, no rounding: %s, last step %.2e, dot error %.2e; defaults (qs %.0f, "
+      "radius %.1e): %s after %u iterations, dot error %.2e\n",
+      old.qs, std::string(stop_reason_name(ra.reason)).c_str(), ra.last_max_step, hard::dot_error(a.positions()),
+      b.qs(), b.antipode(), std::string(stop_reason_name(rb.reason)).c_str(), rb.iterations,
+      hard::dot_error(b.positions()));
   EXPECT_EQ(ra.reason, StopReason::IterationLimit);
   EXPECT_GT(ra.last_max_step, 1e-4);
   EXPECT_EQ(rb.reason, StopReason::Converged);

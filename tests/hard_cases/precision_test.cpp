@@ -31,7 +31,8 @@ hard::AngleErrors worst_angle_errors(double theta) {
 }
 
 TEST(AnglePrecision, ExactDifferenceAtan2KeepsCloseAngles) {
-  std::printf("[ measure ] theta    acos(dot)  atan2(|x_j x x_i|)  atan2(|(x_j-x_i) x x_i|)   (worst relative error)\n");
+  std::printf(
+      "[ measure ] theta    acos(dot)  atan2(|x_j x x_i|)  atan2(|(x_j-x_i) x x_i|)   (worst relative error)\n");
   for (double theta : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6}) {
     hard::AngleErrors w = worst_angle_errors(theta);
     std::printf("[ measure ] %.0e  %9.2e  %18.2e  %24.2e\n", theta, w.acos_dot, w.atan2_plain, w.atan2_exact);
@@ -64,8 +65,7 @@ TEST_F(DeviceAngle, CloseLonePairForceOnTheDevice) {
   }
 }
 
-class SummationAccuracy : public test::VulkanTest,
-                  public ::testing::WithParamInterface<std::tuple<Law, uint32_t>> {};
+class SummationAccuracy : public test::VulkanTest, public ::testing::WithParamInterface<std::tuple<Law, uint32_t>> {};
 
 // max |a_gpu - a_cpu| / max |a_cpu| on the same float32 positions, for the plain running
 // sum, blocked sums and the default blocked + Kahan sum (larger N: hard_cases_probe sum).

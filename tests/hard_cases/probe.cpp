@@ -74,21 +74,28 @@ int tiny(int argc, char** argv) {
         RunResult r = sim->run(iters);
         Points x = sim->positions();
         double e = hard::dot_error(x);
-        if (e > 1e-2) ++wrong; else worst = std::max(worst, e);
+        if (e > 1e-2)
+          ++wrong;
+        else
+          worst = std::max(worst, e);
         worst_step = std::max(worst_step, r.last_max_step);
         max_it = std::max(max_it, r.iterations);
         conv += r.reason == StopReason::Converged;
         if (e > 1e-3 && seeds <= 5) {
-          std::printf("   N=%u seed %d: dot error %.2e, 1/theta energy %.9f, dots", n, seed, e, hard::inverse_theta_energy(x));
+          std::printf("   N=%u seed %d: dot error %.2e, 1/theta energy %.9f, dots", n, seed, e,
+                      hard::inverse_theta_energy(x));
           for (double d : hard::pair_dots(x)) std::printf(" %.4f", d);
           std::printf("\n");
         }
       }
-      std::printf("%s qs=%-8g%s N=%-2u other minimum %2u/%d, else worst dot error %.2e  converged %d/%d  max iterations %u  worst last step %.2e  (%.2fs)\n",
-                  engine.c_str(),
-                  qs > 0 ? qs : qs == kOld ? large_n_qs(n) : qs < 0 ? -qs : default_qs(n, Law::InverseSquare),
-                  qs < 0 ? " (no rounding)" : "", n, wrong, seeds, worst, conv, seeds, max_it,
-                  worst_step, now() - t0);
+      std::printf(
+          "%s qs=%-8g%s N=%-2u other minimum %2u/%d, else worst dot error %.2e  converged %d/%d  max iterations %u  worst last step %.2e  (%.2fs)\n",
+          engine.c_str(),
+          qs > 0       ? qs
+          : qs == kOld ? large_n_qs(n)
+          : qs < 0     ? -qs
+                       : default_qs(n, Law::InverseSquare),
+          qs < 0 ? " (no rounding)" : "", n, wrong, seeds, worst, conv, seeds, max_it, worst_step, now() - t0);
     }
   return 0;
 }
@@ -137,8 +144,9 @@ int small(int argc, char** argv) {
       conv += r.reason == StopReason::Converged;
       its = std::max(its, r.iterations);
     }
-    std::printf("%s N=%-4u qs=%-7.4g converged %2u/%d max iterations %5u worst last step %.2e  sum 1/theta min %.9f max %.9f  E min %.6e max %.6e\n",
-                engine.c_str(), n, default_qs(n, Law::InverseSquare), conv, seeds, its, step, emin, emax, e4min, e4max);
+    std::printf(
+        "%s N=%-4u qs=%-7.4g converged %2u/%d max iterations %5u worst last step %.2e  sum 1/theta min %.9f max %.9f  E min %.6e max %.6e\n",
+        engine.c_str(), n, default_qs(n, Law::InverseSquare), conv, seeds, its, step, emin, emax, e4min, e4max);
   }
   return 0;
 }
@@ -177,8 +185,10 @@ int drift(int argc, char** argv) {
     double worst_norm = 0;
     hard::all_finite_unit(x, 1.0, &worst_norm);
     double e = energy(x);
-    if (it == every) e_first = e;
-    else e_max_after = std::max(e_max_after, e), e_min_after = std::min(e_min_after, e);
+    if (it == every)
+      e_first = e;
+    else
+      e_max_after = std::max(e_max_after, e), e_min_after = std::min(e_min_after, e);
     std::printf("%s %s N=%u %7u iterations: E = %.12e  max| |x|-1 | = %.2e  last step %.2e\n", engine.c_str(),
                 std::string(law_name(law)).c_str(), n, it, e, worst_norm, r.last_max_step);
   }
@@ -223,7 +233,8 @@ int sum(int argc, char** argv) {
       for (int rep = 0; rep < 5; ++rep)
         for (int k = 0; k < 3; ++k) best[k] = std::min(best[k], sims[k]->run(iters).device_seconds / iters);
       std::printf("law=%-14s N=%-5u", std::string(law_name(law)).c_str(), n);
-      for (int k = 0; k < 3; ++k) std::printf("  %s %.2e [median %.1e] (%.1f ms/it)", names[k], err[k], med[k], best[k] * 1e3);
+      for (int k = 0; k < 3; ++k)
+        std::printf("  %s %.2e [median %.1e] (%.1f ms/it)", names[k], err[k], med[k], best[k] * 1e3);
       std::printf("  [twin %.1f s]\n", twin_s);
       std::fflush(stdout);
     }
@@ -234,7 +245,9 @@ int sum(int argc, char** argv) {
 int angle(int, char**) {
   const int pairs = 20000;
   Points base = random_points(pairs, 17), dirs = random_points(pairs, 18);
-  std::printf("theta   acos(dot)  atan2(|x_j x x_i|, dot)  atan2(|(x_j - x_i) x x_i|, dot)   (worst relative error, %d float32 pairs)\n", pairs);
+  std::printf(
+      "theta   acos(dot)  atan2(|x_j x x_i|, dot)  atan2(|(x_j - x_i) x x_i|, dot)   (worst relative error, %d float32 pairs)\n",
+      pairs);
   for (double theta : {1e-1, 1e-2, 1e-3, 3e-4, 1e-4, 1e-5, 1e-6, 1e-7}) {
     double wa = 0, wp = 0, we = 0;
     for (int k = 0; k < pairs; ++k) {
@@ -259,10 +272,11 @@ int tiny_cosine(int, char**) {
       CpuSimulation c(p, random_points(n, seed));
       RunResult r = c.run(20000);
       std::vector<double> d = hard::pair_dots(c.positions());
-      std::printf("cosine N=%-2u seed %d: %s after %u iterations, largest pair dot %.4f (min angle %.2f deg), "
-                  "dot error vs the inverse-square optimum %.2e\n",
-                  n, seed, std::string(stop_reason_name(r.reason)).c_str(), r.iterations, d.back(),
-                  std::acos(d.back()) * 180 / std::numbers::pi, hard::dot_error(c.positions()));
+      std::printf(
+          "cosine N=%-2u seed %d: %s after %u iterations, largest pair dot %.4f (min angle %.2f deg), "
+          "dot error vs the inverse-square optimum %.2e\n",
+          n, seed, std::string(stop_reason_name(r.reason)).c_str(), r.iterations, d.back(),
+          std::acos(d.back()) * 180 / std::numbers::pi, hard::dot_error(c.positions()));
     }
   return 0;
 }
@@ -278,6 +292,7 @@ int main(int argc, char** argv) {
   if (mode == "sum") return sum(argc, argv);
   if (mode == "tiny-cosine") return tiny_cosine(argc, argv);
   if (mode == "angle") return angle(argc, argv);
-  std::fprintf(stderr, "usage: hard_cases_probe tiny|evolve|small|seeds|drift|sum|angle ... (see the top of probe.cpp)\n");
+  std::fprintf(stderr,
+               "usage: hard_cases_probe tiny|evolve|small|seeds|drift|sum|angle ... (see the top of probe.cpp)\n");
   return 2;
 }

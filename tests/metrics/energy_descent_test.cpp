@@ -40,7 +40,10 @@ TEST(EnergyDescent, IsDeterministicAndNeverWorse) {
 TEST(EnergyDescent, GradientMatchesFiniteDifferences) {
   Points p = random_points(40, 3);
   Points g = energy_gradient(p);
-  auto e2 = [](const Points& q) { double e = energy(q); return e * e; };
+  auto e2 = [](const Points& q) {
+    double e = energy(q);
+    return e * e;
+  };
   // Move point 5 along a tangent direction t: dE^2 = g . t h.
   glm::dvec3 t = glm::normalize(glm::cross(p[5], glm::dvec3(0.3, -0.5, 0.8)));
   const double h = 1e-6;

@@ -62,8 +62,10 @@ Points random_cap_cluster(uint32_t in_cap, uint32_t elsewhere, uint64_t seed) {
   Points all = random_points(20 * in_cap + elsewhere, seed), p;
   uint32_t a = 0, b = 0;
   for (const auto& x : all) {
-    if (x.z > 0.95 && a < in_cap) p.push_back(x), ++a;
-    else if (x.z <= 0.95 && b < elsewhere) p.push_back(x), ++b;
+    if (x.z > 0.95 && a < in_cap)
+      p.push_back(x), ++a;
+    else if (x.z <= 0.95 && b < elsewhere)
+      p.push_back(x), ++b;
   }
   return p;
 }

@@ -98,7 +98,7 @@ TEST(PeerSets, HealpixNside1IsThreeRingsOfFour) {
   for (int r = 0; r < 3; ++r)
     for (int j = 0; j < 4; ++j) EXPECT_NEAR(p[4 * r + j].z, z[r], 1e-15);
   EXPECT_NEAR(std::atan2(p[0].y, p[0].x), std::numbers::pi / 4, 1e-15);  // ring 1 starts at pi/4 ...
-  EXPECT_NEAR(std::atan2(p[4].y, p[4].x), 0.0, 1e-15);      // ... the equator at 0
+  EXPECT_NEAR(std::atan2(p[4].y, p[4].x), 0.0, 1e-15);                   // ... the equator at 0
 }
 
 // Equal area, exactly: the cap above ring i's centre holds all pixels of rings < i plus half
@@ -115,7 +115,8 @@ TEST(PeerSets, HealpixRingsAreEqualArea) {
       ++rings;
       const uint32_t i = uint32_t(rings);
       double z = i < k ? 1.0 - double(i) * i / (3.0 * k * k)
-                       : (i <= 3 * k ? (4.0 * k - 2.0 * i) / (3.0 * k) : -(1.0 - double(4 * k - i) * (4 * k - i) / (3.0 * k * k)));
+                       : (i <= 3 * k ? (4.0 * k - 2.0 * i) / (3.0 * k)
+                                     : -(1.0 - double(4 * k - i) * (4 * k - i) / (3.0 * k * k)));
       EXPECT_NEAR(p[start].z, z, 1e-14) << "Nside " << k << " ring " << i;
       size_t count = end - start, want = i < k ? 4 * i : (i <= 3 * k ? 4 * k : 4 * (4 * k - i));
       EXPECT_EQ(count, want) << "Nside " << k << " ring " << i;

@@ -6,12 +6,12 @@
 #include <cmath>
 
 #include "metrics/energy.h"
-#include "util/conjectured_optimum.h"
 #include "metrics/prefix_energy.h"
 #include "sets/basic_sets.h"
 #include "simulation/chord_sum.h"
 #include "simulation/progressive_build.h"
 #include "simulation/progressive_descent.h"
+#include "util/conjectured_optimum.h"
 
 namespace sbn {
 namespace {
@@ -50,8 +50,9 @@ TEST(WeightedChordSum, GradientMatchesFiniteDifferences) {
     const double h = 1e-6;
     Soa plus = p, minus = p;
     plus.y[i] += h, minus.y[i] -= h;
-    double fd = (weighted_chord_sum_and_gradient(plus, w, scratch) - weighted_chord_sum_and_gradient(minus, w, scratch)) /
-                (2 * h);
+    double fd =
+        (weighted_chord_sum_and_gradient(plus, w, scratch) - weighted_chord_sum_and_gradient(minus, w, scratch)) /
+        (2 * h);
     EXPECT_NEAR(g.y[i], fd, 1e-6 * std::max(1.0, std::abs(fd))) << "point " << i;
   }
 }
@@ -60,11 +61,11 @@ TEST(PrefixWeights, ZeroBelowTheFirstPrefixExtraAtPowersOfTwoAndTheFullSet) {
   PrefixWeights pw;
   pw.min_prefix = 16, pw.every_prefix = 1, pw.power_of_two = 0.5, pw.full_set = 0.5;
   std::vector<double> w = prefix_weights(100, pw);
-  EXPECT_EQ(w[14], 0.0);    // k = 15
-  EXPECT_EQ(w[15], 5.0);    // k = 16: 1 + 0.5 x 8
-  EXPECT_EQ(w[16], 1.0);    // k = 17
-  EXPECT_EQ(w[63], 17.0);   // k = 64: 1 + 0.5 x 32
-  const double all = 85 + 4 + 8 + 16;  // k = 16..100, plus the extras at 16, 32, 64
+  EXPECT_EQ(w[14], 0.0);                     // k = 15
+  EXPECT_EQ(w[15], 5.0);                     // k = 16: 1 + 0.5 x 8
+  EXPECT_EQ(w[16], 1.0);                     // k = 17
+  EXPECT_EQ(w[63], 17.0);                    // k = 64: 1 + 0.5 x 32
+  const double all = 85 + 4 + 8 + 16;        // k = 16..100, plus the extras at 16, 32, 64
   EXPECT_DOUBLE_EQ(w[99], 1.0 + 0.5 * all);  // k = 100: its own 1, plus half of all the prefixes' weight
 }
 

@@ -79,8 +79,8 @@ TEST(PairCorrelation, OctahedronByHand) {
   EXPECT_EQ(pc.pairs[0], 0u);
   EXPECT_EQ(pc.pairs[1], 12u);
   EXPECT_EQ(pc.pairs[2], 3u);
-  EXPECT_NEAR(pc.g[1], 12.0 / 7.5, 1e-12);   // expected 15 * (cos(pi/3) - cos(2pi/3)) / 2
-  EXPECT_NEAR(pc.g[2], 3.0 / 3.75, 1e-12);   // expected 15 * (cos(2pi/3) - cos(pi)) / 2
+  EXPECT_NEAR(pc.g[1], 12.0 / 7.5, 1e-12);  // expected 15 * (cos(pi/3) - cos(2pi/3)) / 2
+  EXPECT_NEAR(pc.g[2], 3.0 / 3.75, 1e-12);  // expected 15 * (cos(2pi/3) - cos(pi)) / 2
   EXPECT_THROW(pair_correlation(o, 0, 1.0), std::invalid_argument);
   EXPECT_THROW(pair_correlation(o, 4, 4.0), std::invalid_argument);
 }

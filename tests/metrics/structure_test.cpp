@@ -13,8 +13,9 @@ namespace {
 
 TEST(Structure, ConstructionsAreFlagged) {
   for (uint32_t n : {512u, 1024u, 2048u}) {
-    for (const auto& [name, pts] : {std::pair{"fibonacci", fibonacci_points(n)}, std::pair{"hammersley", hammersley_points(n)},
-                                    std::pair{"lp", lp_points(n)}, std::pair{"sobol", sobol_points(n)}}) {
+    for (const auto& [name, pts] :
+         {std::pair{"fibonacci", fibonacci_points(n)}, std::pair{"hammersley", hammersley_points(n)},
+          std::pair{"lp", lp_points(n)}, std::pair{"sobol", sobol_points(n)}}) {
       StructureReport r = measure_structure(pts);
       EXPECT_TRUE(r.structured) << name << " N=" << n << " roughness " << r.roughness;
       EXPECT_GT(r.roughness, kMaxSpectralRoughness) << name << " N=" << n;

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "render/image.h"
+#include "render/render_fixtures.h"
 #include "render/sky.h"
 #include "render/ssim.h"
-#include "render/render_fixtures.h"
 
 namespace sbn::render::test {
 namespace {

@@ -30,7 +30,7 @@ TEST(OutputPair, SecondFileFailingLeavesNeither) {
   std::filesystem::create_directory(dir / "img.png");  // the PNG cannot be renamed into place
   EXPECT_THROW(write_output_pair(dir / "img", "exr bytes", "png bytes"), std::runtime_error);
   EXPECT_FALSE(std::filesystem::exists(dir / "img.exr"));
-  EXPECT_EQ(files_in(dir / ""), 0u);  // no staged file either
+  EXPECT_EQ(files_in(dir / ""), 0u);                                   // no staged file either
   EXPECT_THROW(check_output_prefix(dir / "img"), std::runtime_error);  // and the early check sees it
 }
 

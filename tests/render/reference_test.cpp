@@ -42,7 +42,8 @@ double brute_force_irradiance(const Image& env, const glm::dvec3& n, int s) {
   const int w = int(env.width) * s, h = int(env.height) * s;
   double e = 0.0;
   for (int y = 0; y < h; ++y) {
-    double omega = (2.0 * std::numbers::pi / w) * (std::cos(std::numbers::pi * y / h) - std::cos(std::numbers::pi * (y + 1) / h));
+    double omega =
+        (2.0 * std::numbers::pi / w) * (std::cos(std::numbers::pi * y / h) - std::cos(std::numbers::pi * (y + 1) / h));
     for (int x = 0; x < w; ++x) {
       double u = (x + 0.5) / w, v = (y + 0.5) / h;
       glm::dvec3 c = bilinear_env(env, u, v);

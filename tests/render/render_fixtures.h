@@ -19,8 +19,8 @@ class Scratch {
  public:
   Scratch() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() /
-            ("sbn-render-" + std::string(info->test_suite_name()) + "-" + info->name() + "-" + std::to_string(getpid()));
+    path_ = std::filesystem::temp_directory_path() / ("sbn-render-" + std::string(info->test_suite_name()) + "-" +
+                                                      info->name() + "-" + std::to_string(getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -80,8 +80,10 @@ inline Scene facing_quads_scene() {
   Scene s;
   uint32_t m = s.add_material({glm::vec4(0.8f), -1});
   add_ground(s, glm::mat4(1.0f), m, 1.0f);
-  add_ground(s, glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)), std::numbers::pi_v<float>, glm::vec3(1, 0, 0)), m,
-             1.0f);
+  add_ground(
+      s,
+      glm::rotate(glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0)), std::numbers::pi_v<float>, glm::vec3(1, 0, 0)),
+      m, 1.0f);
   return s;
 }
 

@@ -11,11 +11,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render/bvh.h"
-#include "render/renderer.h"
 #include "render/reference.h"
+#include "render/render_fixtures.h"
+#include "render/renderer.h"
 #include "render/sky.h"
 #include "render/variants.h"
-#include "render/render_fixtures.h"
 #include "shaders/render/render_interface.h"
 #include "support/push_block_offsets.h"
 #include "support/vulkan_test.h"
@@ -75,11 +75,11 @@ class Render : public sbn::test::VulkanTest {};
 // The host's push block (render_interface.h) has the offsets every compiled variant reads.
 TEST(RenderPush, HasTheOffsetsEveryVariantReads) {
   using P = render_interface::RenderPush;
-  const std::vector<uint32_t> host = {
-      offsetof(P, eye),       offsetof(P, ray_offset), offsetof(P, forward),      offsetof(P, env_intensity),
-      offsetof(P, right),     offsetof(P, up),         offsetof(P, width),        offsetof(P, height),
-      offsetof(P, env_width), offsetof(P, env_height), offsetof(P, sample_begin), offsetof(P, sample_end),
-      offsetof(P, seed),      offsetof(P, flags)};
+  const std::vector<uint32_t> host = {offsetof(P, eye),           offsetof(P, ray_offset),   offsetof(P, forward),
+                                      offsetof(P, env_intensity), offsetof(P, right),        offsetof(P, up),
+                                      offsetof(P, width),         offsetof(P, height),       offsetof(P, env_width),
+                                      offsetof(P, env_height),    offsetof(P, sample_begin), offsetof(P, sample_end),
+                                      offsetof(P, seed),          offsetof(P, flags)};
   ASSERT_FALSE(table_variants().empty());
   for (const TableVariant& v : table_variants())
     EXPECT_EQ(sbn::test::push_block_offsets(v.spirv, v.spirv_bytes), host) << v.name;

@@ -106,7 +106,8 @@ TEST(Gltf, MirroringTransformKeepsOutwardWinding) {
   append_transformed(out, local, glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f)));
   EXPECT_TRUE(scene_is_convex(out));  // inward winding would put every vertex in front
   for (size_t t = 0; t < out.triangle_count(); ++t) {
-    glm::vec3 n = glm::cross(out.positions[3 * t + 1] - out.positions[3 * t], out.positions[3 * t + 2] - out.positions[3 * t]);
+    glm::vec3 n =
+        glm::cross(out.positions[3 * t + 1] - out.positions[3 * t], out.positions[3 * t + 2] - out.positions[3 * t]);
     EXPECT_GT(glm::dot(n, out.normals[3 * t]), 0.0f);
   }
 }

@@ -66,9 +66,7 @@ TEST_F(Simulation, FactoryBuildsEachEngineAndBothRefuseBadInput) {
   }
 }
 
-TEST_F(Simulation, FibonacciEnergyMatchesThePaper) {
-  EXPECT_NEAR(energy(fibonacci_points(64)), 4.0161e-2, 5e-6);
-}
+TEST_F(Simulation, FibonacciEnergyMatchesThePaper) { EXPECT_NEAR(energy(fibonacci_points(64)), 4.0161e-2, 5e-6); }
 
 TEST_F(Simulation, DefaultsBeatThePaperAndFibonacci) {
   double e64 = energy(run_default(device(), 64, 1));

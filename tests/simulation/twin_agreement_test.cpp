@@ -41,7 +41,8 @@ TEST_P(TwinAgreement, OneForceEvaluationAgrees) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, TwinAgreement,
-                         ::testing::Combine(::testing::Values(Law::InverseSquare, Law::Cosine, Law::CosineAll, Law::Chord),
+                         ::testing::Combine(::testing::Values(Law::InverseSquare, Law::Cosine, Law::CosineAll,
+                                                              Law::Chord),
                                             ::testing::Values(256u, 2048u)),
                          [](const auto& info) {
                            std::string law(law_name(std::get<0>(info.param)));

@@ -13,7 +13,7 @@ inline std::vector<uint32_t> push_block_offsets(const uint32_t* words, size_t by
   constexpr uint32_t kOpTypePointer = 32, kOpVariable = 59, kOpMemberDecorate = 72;
   constexpr uint32_t kPushConstant = 9, kOffset = 35;
   const size_t count = bytes / 4;
-  std::map<uint32_t, uint32_t> pointee;                    // pointer type id -> pointed-to type id
+  std::map<uint32_t, uint32_t> pointee;                      // pointer type id -> pointed-to type id
   std::map<uint32_t, std::map<uint32_t, uint32_t>> offsets;  // struct id -> member -> offset
   uint32_t push_pointer = 0;
   for (size_t at = 5; at < count;) {  // 5 header words

@@ -37,9 +37,9 @@ TEST(Cli, VerifyAcceptsGoodFilesAndRejectsBadOnes) {
   std::string bytes = read_text(bin);
   write_text(dir / "short.bin", bytes.substr(0, 100));
   EXPECT_EQ(run_command(tool() + " verify " + (dir / "short.bin").string() + " " + bin, &out), 2);
-  EXPECT_NE(out.find("sbn-table: " + (dir / "short.bin").string() +
-                     ": truncated: file has 100 bytes, header says 824\n"),
-            std::string::npos)
+  EXPECT_NE(
+      out.find("sbn-table: " + (dir / "short.bin").string() + ": truncated: file has 100 bytes, header says 824\n"),
+      std::string::npos)
       << out;
   EXPECT_NE(out.find(bin + ": ok"), std::string::npos) << out;  // later files are still checked
 }

@@ -101,12 +101,13 @@ TEST(Export, BadUsageAndBadInputAreOneLineExitTwoAndWriteNothing) {
   write_text(dir / "bad.bin", "SBNT");
   EXPECT_EQ(run_command(tool() + " export --format csv " + (dir / "bad.bin").string() + " --out " + out, &log), 2);
   EXPECT_EQ(log, "sbn-table: " + (dir / "bad.bin").string() + ": truncated: file has 4 bytes, header needs 56\n");
-  EXPECT_EQ(run_command(tool() + " export --format csv " + bin + " --out " + (dir / "no/such/dir.csv").string(), &log), 2);
+  EXPECT_EQ(run_command(tool() + " export --format csv " + bin + " --out " + (dir / "no/such/dir.csv").string(), &log),
+            2);
   EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
   // Nothing was written: no output, no temporary file.
   size_t files = 0;
-  for (const auto& f : std::filesystem::directory_iterator(dir.string())) files += f.path().filename() != "t.bin" &&
-                                                                                    f.path().filename() != "bad.bin";
+  for (const auto& f : std::filesystem::directory_iterator(dir.string()))
+    files += f.path().filename() != "t.bin" && f.path().filename() != "bad.bin";
   EXPECT_EQ(files, 0u);
 }
 

@@ -43,7 +43,7 @@ TEST(LoaderC, ErrorsCarryTheLoadersCodeAndMessage) {
   std::string bin = (dir / "t.bin").string();
   write_table_bin(bin, fibonacci_table(16));
   std::string bytes = read_text(bin);
-  bytes[60] ^= 1;  // a payload byte: checksum mismatch
+  bytes[60] ^= 1;                                       // a payload byte: checksum mismatch
   sbn_table* t = reinterpret_cast<sbn_table*>(&bytes);  // must be reset to NULL
   char why[256];
   EXPECT_EQ(sbn_table_parse(bytes.data(), bytes.size(), &t, why, sizeof why), SBN_TABLE_CHECKSUM_MISMATCH);

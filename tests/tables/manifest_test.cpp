@@ -30,7 +30,7 @@ TEST(Manifest, IdenticalInputsGiveIdenticalBytes) {
   std::vector<TableSetEntry> reversed = sample_set();
   std::swap(reversed[0], reversed[1]);
   EXPECT_EQ(first, format_table_set(reversed, kOptions));  // sorted by N, not by input order
-  EXPECT_EQ(first.size(), 6u);                              // 2 x (.bin, .h), index, manifest
+  EXPECT_EQ(first.size(), 6u);                             // 2 x (.bin, .h), index, manifest
 }
 
 TEST(Manifest, HeadersNameTheToolOfToolVersionAndEachTablesKind) {
@@ -46,7 +46,8 @@ TEST(Manifest, HeadersNameTheToolOfToolVersionAndEachTablesKind) {
 
 TEST(Manifest, WritesFilesThatMatchTheRendering) {
   auto dir = baked();
-  for (const auto& [name, bytes] : format_table_set(sample_set(), kOptions)) EXPECT_EQ(read_text(dir / name), bytes) << name;
+  for (const auto& [name, bytes] : format_table_set(sample_set(), kOptions))
+    EXPECT_EQ(read_text(dir / name), bytes) << name;
 }
 
 TEST(Manifest, ReadBackHasEveryField) {
@@ -106,7 +107,8 @@ TEST(Manifest, VerifyCatchesMissingFiles) {
   std::filesystem::remove(dir / "sbn_0064.bin");
   std::filesystem::remove(dir / "sbn_tables.h");
   auto problems = verify_manifest((dir / "manifest.json").string());
-  EXPECT_EQ(problems, (std::vector<std::string>{"sbn_0064.bin: missing or unreadable", "sbn_tables.h: missing or unreadable"}));
+  EXPECT_EQ(problems,
+            (std::vector<std::string>{"sbn_0064.bin: missing or unreadable", "sbn_tables.h: missing or unreadable"}));
   std::filesystem::remove(dir / "manifest.json");
   EXPECT_FALSE(table_set_is_current(dir.string()));
 }
@@ -194,12 +196,12 @@ TEST(Manifest, VerifyRefusesFifosDevicesAndHugeFiles) {
   std::filesystem::remove(dir / "sbn_0064.bin");
   ASSERT_EQ(::mkfifo((dir / "sbn_0064.bin").c_str(), 0644), 0);  // would block a plain read forever
   std::filesystem::remove(dir / "sbn_0128.h");
-  std::filesystem::create_symlink("/dev/zero", dir / "sbn_0128.h");  // would grow until memory runs out
+  std::filesystem::create_symlink("/dev/zero", dir / "sbn_0128.h");            // would grow until memory runs out
   std::filesystem::resize_file(dir / "sbn_tables.h", (size_t(64) << 20) + 1);  // sparse, 64 MiB + 1
   auto problems = verify_manifest((dir / "manifest.json").string());
-  EXPECT_EQ(problems, (std::vector<std::string>{
-                          "sbn_0064.bin: not a regular file", "sbn_0128.h: not a regular file",
-                          "sbn_tables.h: larger than any table file (67108865 bytes, limit 67108864)"}));
+  EXPECT_EQ(problems,
+            (std::vector<std::string>{"sbn_0064.bin: not a regular file", "sbn_0128.h: not a regular file",
+                                      "sbn_tables.h: larger than any table file (67108865 bytes, limit 67108864)"}));
 }
 
 }  // namespace

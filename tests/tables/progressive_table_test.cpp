@@ -28,7 +28,8 @@ ScratchDir write_mixed_set() {
 
 TEST(ProgressiveTable, FlagIsInTheBinTheManifestAndTheHeader) {
   auto dir = write_mixed_set();
-  TableLoad plain = load_table((dir / "sbn_0064.bin").string()), prog = load_table((dir / "sbn_progressive_0064.bin").string());
+  TableLoad plain = load_table((dir / "sbn_0064.bin").string()),
+            prog = load_table((dir / "sbn_progressive_0064.bin").string());
   ASSERT_TRUE(plain.ok() && prog.ok()) << prog.message;
   EXPECT_EQ(plain.table.flags, 0u);
   EXPECT_EQ(prog.table.flags, kTableFlagProgressive);
@@ -70,13 +71,14 @@ TEST(ProgressiveTable, VerifyReportsAManifestThatDisagreesWithTheFiles) {
 // The C macros: point i of any count K, and weights 4 pi / K that sum to 4 pi.
 TEST(ProgressiveTable, CMacrosTakeTheCountAtRunTime) {
   auto dir = write_mixed_set();
-  write_text(dir / "main.c",
-             "#include <stdio.h>\n#include <stdlib.h>\n#include \"sbn_progressive_2000.h\"\n"
-             "int main(int argc, char** argv) {\n"
-             "  int count = argc > 1 ? atoi(argv[1]) : 0, i;\n  double sum = 0, last = 0;\n"
-             "  if (!SBN_PROGRESSIVE_2000_COUNT_OK(count)) return 4;\n"
-             "  for (i = 0; i < count; ++i) { sum += SBN_PROGRESSIVE_2000_WEIGHT(count); last = SBN_PROGRESSIVE_2000_SAMPLE(i)[2]; }\n"
-             "  printf(\"%.4f %.9g\\n\", sum, last);\n  return 0;\n}\n");
+  write_text(
+      dir / "main.c",
+      "#include <stdio.h>\n#include <stdlib.h>\n#include \"sbn_progressive_2000.h\"\n"
+      "int main(int argc, char** argv) {\n"
+      "  int count = argc > 1 ? atoi(argv[1]) : 0, i;\n  double sum = 0, last = 0;\n"
+      "  if (!SBN_PROGRESSIVE_2000_COUNT_OK(count)) return 4;\n"
+      "  for (i = 0; i < count; ++i) { sum += SBN_PROGRESSIVE_2000_WEIGHT(count); last = SBN_PROGRESSIVE_2000_SAMPLE(i)[2]; }\n"
+      "  printf(\"%.4f %.9g\\n\", sum, last);\n  return 0;\n}\n");
   std::string out, cmd = std::string(SBN_CC) + " -std=c99 -Wall -Wextra -Wpedantic -Werror -o " + (dir / "p").string() +
                          " " + (dir / "main.c").string();
   ASSERT_EQ(run_command(cmd, &out), 0) << out;
@@ -92,16 +94,17 @@ TEST(ProgressiveTable, CMacrosTakeTheCountAtRunTime) {
 TEST(ProgressiveTable, GlslMacrosCompileOnBothPaths) {
   auto dir = write_mixed_set();
   for (const char* prelude : {"", "#define SBN_CONST_ARRAY_MAX_N 0\n"}) {
-    std::string src = std::string("#version 450\n#extension GL_GOOGLE_include_directive : require\n") + prelude +
-                      "#include \"sbn_progressive_2000.h\"\n#include \"sbn_progressive_0064.h\"\nlayout(local_size_x = 8) in;\n"
-                      "layout(std430, binding = 0) writeonly buffer Out { float o[]; };\n"
-                      "layout(std430, binding = 1) readonly buffer Count { uint count; };\n"
-                      "layout(std430, binding = 2) SBN_PROGRESSIVE_2000_BUFFER;\n" +
-                      (prelude[0] ? "layout(std430, binding = 3) SBN_PROGRESSIVE_0064_BUFFER;\n" : "") +
-                      "void main() {\n  vec3 s = vec3(0.0);\n"
-                      "  for (uint i = 0u; i < count; ++i) s += SBN_PROGRESSIVE_2000_SAMPLE(i) * SBN_PROGRESSIVE_2000_WEIGHT(count);\n"
-                      "  if (SBN_PROGRESSIVE_0064_COUNT_OK(count)) s += SBN_PROGRESSIVE_0064_SAMPLE(0u);\n"
-                      "  o[0] = s.x + float(SBN_PROGRESSIVE_2000_PROGRESSIVE);\n}\n";
+    std::string src =
+        std::string("#version 450\n#extension GL_GOOGLE_include_directive : require\n") + prelude +
+        "#include \"sbn_progressive_2000.h\"\n#include \"sbn_progressive_0064.h\"\nlayout(local_size_x = 8) in;\n"
+        "layout(std430, binding = 0) writeonly buffer Out { float o[]; };\n"
+        "layout(std430, binding = 1) readonly buffer Count { uint count; };\n"
+        "layout(std430, binding = 2) SBN_PROGRESSIVE_2000_BUFFER;\n" +
+        (prelude[0] ? "layout(std430, binding = 3) SBN_PROGRESSIVE_0064_BUFFER;\n" : "") +
+        "void main() {\n  vec3 s = vec3(0.0);\n"
+        "  for (uint i = 0u; i < count; ++i) s += SBN_PROGRESSIVE_2000_SAMPLE(i) * SBN_PROGRESSIVE_2000_WEIGHT(count);\n"
+        "  if (SBN_PROGRESSIVE_0064_COUNT_OK(count)) s += SBN_PROGRESSIVE_0064_SAMPLE(0u);\n"
+        "  o[0] = s.x + float(SBN_PROGRESSIVE_2000_PROGRESSIVE);\n}\n";
     write_text(dir / "t.comp", src);
     std::string out, cmd = std::string(SBN_GLSLANG) + " -V --target-env vulkan1.2 -o " + (dir / "t.spv").string() +
                            " " + (dir / "t.comp").string();

@@ -63,7 +63,8 @@ struct Plan {
 
 int hook(const char* step, const char* file) {
   int index = g_plan.seen++;
-  if (g_plan.action == Plan::Record) g_plan.steps.push_back(std::string(step) + " " + fs::path(file).filename().string());
+  if (g_plan.action == Plan::Record)
+    g_plan.steps.push_back(std::string(step) + " " + fs::path(file).filename().string());
   if (index != g_plan.target) return 0;
   if (g_plan.action == Plan::Kill) ::kill(::getpid(), SIGKILL);
   return g_plan.action == Plan::Fail ? g_plan.err : 0;
@@ -109,8 +110,8 @@ bool next_run_completes(const fs::path& dir, const Files& before, const std::str
     ADD_FAILURE() << what << ": the next run failed: " << e.what();
     return false;
   }
-  bool ok = snapshot(dir) == expected_after(new_set(), before) && verify_manifest((dir / "manifest.json").string()).empty() &&
-            !fs::exists(staging_directory(dir.string()));
+  bool ok = snapshot(dir) == expected_after(new_set(), before) &&
+            verify_manifest((dir / "manifest.json").string()).empty() && !fs::exists(staging_directory(dir.string()));
   EXPECT_TRUE(ok) << what << ": the next run did not leave exactly the new set";
   return ok;
 }
@@ -119,7 +120,9 @@ bool next_run_completes(const fs::path& dir, const Files& before, const std::str
 void report(const char* fault, size_t step, const std::string& name, bool old_kept, bool new_whole, bool verifies,
             bool next_ok) {
   std::printf("%-6s step %2zu %-30s -> %s, verify %s, next run %s\n", fault, step, name.c_str(),
-              old_kept ? "previous set byte-identical" : new_whole ? "new set whole" : "MIXED SET",
+              old_kept    ? "previous set byte-identical"
+              : new_whole ? "new set whole"
+                          : "MIXED SET",
               verifies ? "ok" : "FAILS", next_ok ? "completes" : "FAILS");
 }
 
@@ -152,9 +155,9 @@ TEST_F(Transaction, EveryStepIsAFaultPoint) {
   std::string all;
   for (const auto& s : steps) all += s + "\n";
   // New and changed files are created, written and fsync'ed; unchanged and foreign ones linked.
-  for (const char* s : {"create sbn_0032.bin", "write sbn_0032.h", "fsync manifest.json", "create sbn_0048.bin",
-                        "link sbn_0064.bin", "link README.md", "link .sbn-tables.lock", "fsync-dir .t.sbn-stage",
-                        "exchange t", "remove-old .t.sbn-stage"})
+  for (const char* s :
+       {"create sbn_0032.bin", "write sbn_0032.h", "fsync manifest.json", "create sbn_0048.bin", "link sbn_0064.bin",
+        "link README.md", "link .sbn-tables.lock", "fsync-dir .t.sbn-stage", "exchange t", "remove-old .t.sbn-stage"})
     EXPECT_NE(all.find(std::string(s) + "\n"), std::string::npos) << s << " missing from\n" << all;
   EXPECT_EQ(all.find("create sbn_0064.bin"), std::string::npos) << "an unchanged file was rewritten";
   std::printf("fault points in one write: %zu\n", steps.size());
@@ -196,7 +199,8 @@ TEST_F(Transaction, FailedSystemCallAtEveryStepKeepsThePreviousSet) {
     bool after_commit = false;
     for (size_t k = 0; k < steps.size(); ++k) {
       Files before = prepare(dir_);
-      const std::string what = std::string(std::strerror(err)) + " at step " + std::to_string(k) + " (" + steps[k] + ")";
+      const std::string what =
+          std::string(std::strerror(err)) + " at step " + std::to_string(k) + " (" + steps[k] + ")";
       g_plan = Plan{Plan::Fail, int(k), err};
       set_fault_hook(hook);
       std::string message;

@@ -34,8 +34,8 @@ std::string shader(bool buffer_path) {
 
 std::vector<uint32_t> compile(const ScratchDir& dir, const std::string& source) {
   write_text(dir / "t.comp", source);
-  std::string out, cmd = std::string(SBN_GLSLANG) + " -V --target-env vulkan1.2 --quiet -o " + (dir / "t.spv").string() +
-                         " " + (dir / "t.comp").string();
+  std::string out, cmd = std::string(SBN_GLSLANG) + " -V --target-env vulkan1.2 --quiet -o " +
+                         (dir / "t.spv").string() + " " + (dir / "t.comp").string();
   if (run_command(cmd, &out) != 0) ADD_FAILURE() << cmd << "\n" << out;
   std::string spv = read_text(dir / "t.spv");
   std::vector<uint32_t> words(spv.size() / 4);
@@ -48,7 +48,8 @@ class TableShader : public VulkanTest {
   // Runs the shader for a baked N = 64 table; returns the floats it wrote and the .bin's.
   void run(Encoding encoding, bool buffer_path, std::vector<float>* got, std::vector<float>* want) {
     auto dir = scratch_dir();
-    write_table_set(dir.string(), {{fibonacci_table(kN, encoding)}}, {"sbn-bake --test", "sbn-bake test", "spherical blue noise"});
+    write_table_set(dir.string(), {{fibonacci_table(kN, encoding)}},
+                    {"sbn-bake --test", "sbn-bake test", "spherical blue noise"});
     TableLoad load = load_table((dir / "sbn_0064.bin").string());
     ASSERT_TRUE(load.ok()) << load.message;
     std::vector<uint32_t> spirv = compile(dir, shader(buffer_path));
