@@ -88,6 +88,8 @@ void sbn_table_free(sbn_table* table) { delete table; }
 
 uint32_t sbn_table_n(const sbn_table* t) { return t->table.n; }
 double sbn_table_qs(const sbn_table* t) { return t->table.qs; }
+uint32_t sbn_table_flags(const sbn_table* t) { return t->table.flags; }
+static_assert(SBN_TABLE_FLAG_PROGRESSIVE == sbn::kTableFlagProgressive, "the C flag bits are the loader's");
 uint32_t sbn_table_encoding(const sbn_table* t) { return static_cast<uint32_t>(t->table.encoding); }
 uint64_t sbn_table_checksum(const sbn_table* t) { return t->table.checksum; }
 const float* sbn_table_xyz(const sbn_table* t) { return t->table.xyz.data(); }

@@ -41,6 +41,9 @@ typedef enum sbn_table_error {
 
 /* Payload encodings (the .bin's encoding field). */
 enum { SBN_TABLE_FLOAT32 = 0, SBN_TABLE_OCT32 = 1 };
+/* Bits of the .bin's flags word. PROGRESSIVE: every prefix of the first K points is a good
+ * K-point set (docs/progressive.md). */
+enum { SBN_TABLE_FLAG_PROGRESSIVE = 1 };
 
 /* A loaded, verified table. Opaque; free with sbn_table_free. */
 typedef struct sbn_table sbn_table;
@@ -57,6 +60,7 @@ uint32_t sbn_table_n(const sbn_table* table);
 double sbn_table_qs(const sbn_table* table);
 uint32_t sbn_table_encoding(const sbn_table* table); /* SBN_TABLE_FLOAT32 or SBN_TABLE_OCT32 */
 uint64_t sbn_table_checksum(const sbn_table* table); /* FNV-1a 64 of the payload (the headers' _CHECKSUM) */
+uint32_t sbn_table_flags(const sbn_table* table);    /* SBN_TABLE_FLAG_* bits */
 /* 3 * n floats, x y z per point, decoded; valid until sbn_table_free. */
 const float* sbn_table_xyz(const sbn_table* table);
 /* The stored payload bytes (what the storage-buffer path binds); *size gets their count. */

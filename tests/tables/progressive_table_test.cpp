@@ -6,6 +6,7 @@
 #include "tables/manifest.h"
 #include "tables/table_bin.h"
 #include "tables/table_header.h"
+#include "tables/table_loader_c.h"
 
 namespace sbn::test {
 namespace {
@@ -33,6 +34,12 @@ TEST(ProgressiveTable, FlagIsInTheBinTheManifestAndTheHeader) {
   ASSERT_TRUE(plain.ok() && prog.ok()) << prog.message;
   EXPECT_EQ(plain.table.flags, 0u);
   EXPECT_EQ(prog.table.flags, kTableFlagProgressive);
+  for (const char* name : {"sbn_0064.bin", "sbn_progressive_0064.bin"}) {  // the C API says the same
+    sbn_table* c = nullptr;
+    ASSERT_EQ(sbn_table_load((dir / name).c_str(), &c, nullptr, 0), SBN_TABLE_OK);
+    EXPECT_EQ(sbn_table_flags(c), std::string(name) == "sbn_0064.bin" ? 0u : uint32_t(SBN_TABLE_FLAG_PROGRESSIVE));
+    sbn_table_free(c);
+  }
   Manifest m = read_manifest((dir / "manifest.json").string());
   ASSERT_EQ(m.tables.size(), 3u);
   for (const auto& e : m.tables) EXPECT_EQ(e.progressive, e.name.rfind("sbn_progressive_", 0) == 0) << e.name;
