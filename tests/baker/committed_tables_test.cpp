@@ -99,7 +99,7 @@ TEST(CommittedTables, ProgressivePrefixes) {
   ASSERT_NE(prog, nullptr) << "tables/ has no progressive table";
   Points p = points_of(*prog);
   std::vector<double> e = prefix_energies(p);
-  EXPECT_EQ(e.back(), prog->energy);
+  EXPECT_NEAR(e.back(), prog->energy, 1e-12 * prog->energy);  // another summation order than energy()
   EXPECT_LT(e.back(), energy(fibonacci_points(prog->n)));
   const auto& report = prog->tuning.at("prefixes");
   double worst = 0;
