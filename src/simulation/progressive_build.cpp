@@ -89,34 +89,11 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
   return b;
 }
 
-}  // namespace sbn
-
-namespace sbn {
-
 Points order_by_elimination(const Points& points) {
-  const size_t n = points.size();
-  std::vector<double> row(n, 0.0);  // sum of chords to the points still in the set
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < n; ++j)
-      if (i != j) row[i] += glm::length(points[i] - points[j]);
-  std::vector<bool> gone(n, false);
-  Points reversed;
-  reversed.reserve(n);
-  for (size_t left = n; left > 0; --left) {
-    size_t pick = n;
-    for (size_t i = 0; i < n; ++i)
-      if (!gone[i] && (pick == n || row[i] < row[pick])) pick = i;  // first index wins ties
-    gone[pick] = true;
-    reversed.push_back(points[pick]);
-    for (size_t i = 0; i < n; ++i)
-      if (!gone[i]) row[i] -= glm::length(points[i] - points[pick]);
-  }
-  return Points(reversed.rbegin(), reversed.rend());
+  Points ordered = points;
+  order_tail_by_elimination(ordered, 0);
+  return ordered;
 }
-
-}  // namespace sbn
-
-namespace sbn {
 
 void order_tail_by_elimination(Points& points, size_t first) {
   const size_t n = points.size();

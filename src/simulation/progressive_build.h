@@ -44,10 +44,6 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& options
 // of `candidates` random points drawn from rng seed `seed`.
 void insert_in_gaps(Points& points, uint32_t count, uint32_t candidates, uint64_t seed);
 
-}  // namespace sbn
-
-namespace sbn {
-
 // Orders a finished set so that its prefixes are even: repeatedly removes the point whose
 // removal leaves the lowest eq. 4 energy (the one with the smallest sum of chords to the
 // rest, the most crowded), and returns the points in reverse order of removal. O(N^2).
