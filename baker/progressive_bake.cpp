@@ -27,16 +27,7 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
   const uint32_t n = uint32_t(points.size());
   std::vector<double> e = prefix_energies(points);
   const uint32_t from = std::min<uint32_t>(16, n);
-  std::vector<double> ratios;
-  double worst = 0;
-  uint32_t worst_k = from;
-  for (uint32_t k = from; k <= n; ++k) {
-    double r = e[k - 1] / conjectured_optimum(k);
-    ratios.push_back(r);
-    if (r > worst) worst = r, worst_k = k;
-  }
-  std::vector<double> sorted = ratios;
-  std::sort(sorted.begin(), sorted.end());
+  const PrefixRatios ratios = prefix_ratios(e, from);
   nlohmann::json checkpoints = nlohmann::json::array();
   // Checkpoints: every power of two, and half-way between two (3 x 2^m: the middle of a
   // level, where the prefix holds half of the level's new points), and N.
@@ -53,7 +44,7 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
     all_free = all_free && !st.structured;
     nlohmann::json c = {{"k", k},
                         {"energy", e[k - 1]},
-                        {"ratio_to_optimum", e[k - 1] / conjectured_optimum(k)},
+                        {"ratio_to_optimum", ratios.ratio[k - from]},
                         {"spectral_roughness", st.roughness},
                         {"roughness_judged", st.roughness_judged},
                         {"verdict", st.verdict}};
@@ -61,9 +52,9 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
     checkpoints.push_back(c);
   }
   return {{"from_k", from},
-          {"worst_ratio_to_optimum", worst},
-          {"worst_k", worst_k},
-          {"median_ratio_to_optimum", sorted[sorted.size() / 2]},
+          {"worst_ratio_to_optimum", ratios.worst},
+          {"worst_k", ratios.worst_k},
+          {"median_ratio_to_optimum", ratios.median},
           {"checkpoints_structure_free", all_free},
           {"checkpoints", checkpoints}};
 }

@@ -88,14 +88,11 @@ int run(int argc, char** argv) {
   n = uint32_t(pts.size());
   if (n < 16) throw sbn::UsageError("the report starts at k = 16: give at least 16 points");
   std::vector<double> e = sbn::prefix_energies(pts);
-  double worst = 0;
-  uint32_t worst_k = 0;
+  const sbn::PrefixRatios ratios = sbn::prefix_ratios(e, 16);
   std::string csv = "k,energy,ratio_to_conjectured\n";
   for (uint32_t k = 16; k <= n; ++k) {
-    double r = e[k - 1] / sbn::conjectured_optimum(k);
-    if (r > worst) worst = r, worst_k = k;
     char line[96];
-    std::snprintf(line, sizeof line, "%u,%.12e,%.6f\n", k, e[k - 1], r);
+    std::snprintf(line, sizeof line, "%u,%.12e,%.6f\n", k, e[k - 1], ratios.ratio[k - 16]);
     csv += line;
   }
   // Standalone energies ("n energy" lines): the best single set of each size we have.
@@ -109,19 +106,15 @@ int run(int argc, char** argv) {
   }
   double worst_pow2 = 0;
   uint32_t worst_pow2_k = 0;
-  std::vector<double> ratios;
-  for (uint32_t k = 16; k <= n; ++k) ratios.push_back(e[k - 1] / sbn::conjectured_optimum(k));
-  std::vector<double> sorted = ratios;
-  std::sort(sorted.begin(), sorted.end());
   for (uint32_t k = 16; k <= n; k *= 2) {
     double rs = standalone.count(k) ? e[k - 1] / standalone[k] : 0;
     if (k < n && rs > worst_pow2) worst_pow2 = rs, worst_pow2_k = k;
-    std::fprintf(stderr, "  k=%u ratio=%.5f to_standalone=%.5f\n", k, e[k - 1] / sbn::conjectured_optimum(k), rs);
+    std::fprintf(stderr, "  k=%u ratio=%.5f to_standalone=%.5f\n", k, ratios.ratio[k - 16], rs);
   }
   double full_rs = standalone.count(n) ? e[n - 1] / standalone[n] : 0;
   // One CSV row: label,N,seconds,worst_ratio,worst_k,median_ratio,worst_pow2_to_standalone,its k,full_to_standalone
-  std::printf("%s,%u,%.1f,%.5f,%u,%.5f,%.5f,%u,%.5f\n", args.get("label", "-").c_str(), n, seconds, worst, worst_k,
-              sorted[sorted.size() / 2], worst_pow2, worst_pow2_k, full_rs);
+  std::printf("%s,%u,%.1f,%.5f,%u,%.5f,%.5f,%u,%.5f\n", args.get("label", "-").c_str(), n, seconds, ratios.worst,
+              ratios.worst_k, ratios.median, worst_pow2, worst_pow2_k, full_rs);
   if (args.has("csv")) sbn::write_file_atomically(args.get("csv", ""), csv);
   if (args.has("out")) sbn::write_point_file(args.get("out", ""), pts);
   return 0;

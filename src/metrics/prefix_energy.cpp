@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "util/conjectured_optimum.h"
 
 namespace sbn {
 
@@ -33,6 +36,21 @@ std::vector<double> prefix_energies(const Points& points) {
     out[k - 1] = std::sqrt(std::max(e2, 0.0));
   }
   return out;
+}
+
+PrefixRatios prefix_ratios(const std::vector<double>& energies, uint32_t from) {
+  const size_t n = energies.size();
+  if (from < 1 || from > n) throw std::invalid_argument("prefix_ratios: from must be in 1..N");
+  PrefixRatios r;
+  for (size_t k = from; k <= n; ++k) {
+    double x = energies[k - 1] / conjectured_optimum(k);
+    r.ratio.push_back(x);
+    if (x > r.worst) r.worst = x, r.worst_k = uint32_t(k);
+  }
+  std::vector<double> sorted = r.ratio;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  r.median = sorted[sorted.size() / 2];
+  return r;
 }
 
 }  // namespace sbn

@@ -26,6 +26,23 @@ TEST(PrefixEnergy, EveryPrefixAgreesWithEnergyOfThatPrefix) {
   }
 }
 
+TEST(PrefixEnergy, RatiosGiveTheWorstAndTheMedianPrefix) {
+  std::vector<double> e = prefix_energies(random_points(100, 9));
+  PrefixRatios r = prefix_ratios(e, 16);
+  ASSERT_EQ(r.ratio.size(), 85u);
+  std::vector<double> sorted;
+  for (uint32_t k = 16; k <= 100; ++k) {
+    EXPECT_EQ(r.ratio[k - 16], e[k - 1] / conjectured_optimum(k));
+    sorted.push_back(r.ratio[k - 16]);
+  }
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_EQ(r.worst, sorted.back());
+  EXPECT_EQ(r.ratio[r.worst_k - 16], r.worst);
+  EXPECT_EQ(r.median, sorted[42]);
+  EXPECT_THROW(prefix_ratios(e, 0), std::invalid_argument);
+  EXPECT_THROW(prefix_ratios(e, 101), std::invalid_argument);
+}
+
 Soa to_soa(const Points& p) {
   Soa s(p.size());
   for (size_t i = 0; i < p.size(); ++i) s.x[i] = p[i].x, s.y[i] = p[i].y, s.z[i] = p[i].z;
