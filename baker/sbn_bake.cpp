@@ -213,6 +213,13 @@ int bake(int argc, char** argv) {
 
   TableSetOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion,
                        "spherical blue noise"};
+  // The whole set as one transaction (write_table_set), after every size: an interrupted bake
+  // keeps what it finished.
+  auto write_all = [&] {
+    std::vector<TableSetEntry> all;
+    for (const auto& [key, entry] : tables) all.push_back(entry);
+    write_table_set(dir, all, opts);
+  };
   auto t0 = Clock::now();
   // Cost model for the time-left estimate: the all-pairs work, plus a fixed cost per size
   // (pipeline creation and shader compilation) worth about 450^2 pairs.
@@ -265,9 +272,7 @@ int bake(int argc, char** argv) {
       b.tuning["stages"] = nlohmann::json::array({{{"stage", "progressive-descent"}, {"method", "lbfgs-double"}}});
       b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out + setting_flags;
       tables[{n, true}] = b;
-      std::vector<TableSetEntry> all;
-      for (const auto& [k, v] : tables) all.push_back(v);
-      write_table_set(dir, all, opts);
+      write_all();
       continue;
     }
     auto progress = [&](const Candidate& c) {
@@ -350,18 +355,14 @@ int bake(int argc, char** argv) {
     b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out + setting_flags;
     tables[{n, false}] = b;
     // Written after every size: an interrupted bake keeps what it finished.
-    std::vector<TableSetEntry> all;
-    for (const auto& [k, v] : tables) all.push_back(v);
-    write_table_set(dir, all, opts);
+    write_all();
   }
   double total = std::chrono::duration<double>(Clock::now() - t0).count();
   std::fprintf(stderr, "sbn-bake: %zu size(s) in %.1fs, %d failed, tables in %s\n", sizes.size(), total, failures,
                out.c_str());
   if (tables.empty()) return 1;
   // Re-write once so the index header and manifest exist even if every size was current.
-  std::vector<TableSetEntry> all;
-  for (const auto& [k, v] : tables) all.push_back(v);
-  write_table_set(dir, all, opts);
+  write_all();
   return failures ? 1 : 0;
 }
 
