@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Is every committed table at a local minimum of eq. 4? Runs a double-precision L-BFGS
 # (sbn-descend, 300 iterations, other memory than the bake's) from each table in a manifest
+# (the plain ones: a progressive table is not a minimum of eq. 4 by design, docs/progressive.md)
 # and records the relative energy drop; the bar is 2e-6. Writes docs/local-minimum.csv.
 #
 # usage: bash bench/local_minimum_check.sh [BUILD_DIR] [MANIFEST] [OUT_CSV]
@@ -13,7 +14,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "n,energy,polished_energy,relative_drop,iterations,stop,seconds,pass" > "$tmp/out.csv"
 status=0
-for bin in $(python3 -c "import json,sys; [print(t['bin']['file']) for t in sorted(json.load(open('$manifest'))['tables'], key=lambda t: t['n'])]"); do
+for bin in $(python3 -c "import json,sys; [print(t['bin']['file']) for t in sorted(json.load(open('$manifest'))['tables'], key=lambda t: t['n']) if not t.get('progressive')]"); do
   "$build/src/sbn-table" dump "$dir/$bin" > "$tmp/p.txt"
   line=$("$build/src/sbn-descend" "$tmp/p.txt" --iterations 300 --stall 0 --check 2e-6 2>/dev/null) && pass=yes || { pass=no; status=1; }
   echo "$bin: $line pass=$pass"

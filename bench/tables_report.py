@@ -30,7 +30,8 @@ def main():
     print("| N | qs | energy | spherical Fibonacci | paper's SBN (qs) | ratio to optimum | ratio to polished | "
           "start | dynamics iterations | descent iterations | structure (roughness, memory) | seconds |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for t in sorted(manifest["tables"], key=lambda t: t["n"]):
+    # The plain tables; a progressive one (docs/progressive.md) has its own report in its tuning.
+    for t in sorted((t for t in manifest["tables"] if not t.get("progressive")), key=lambda t: t["n"]):
         n, tuning = t["n"], t.get("tuning", {})
         paper = PAPER.get(n)
         paper_cell = f"{paper[0]:.4g} ({paper[1]})" if paper else "-"
