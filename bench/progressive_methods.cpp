@@ -33,6 +33,8 @@ const char* kHelp =
     "  --reorder R         elimination reorders per level     --final P        final reorders of every level\n"
     "  --growth G          level growth (default 2)           --movable L      only the last L levels move\n"
     "  --candidates C      insertion candidates (default 8)   --only K,K,...   with --input: weight only these k\n"
+    "  --insertion I       gap (default) or greedy            --pool P         greedy pool (default 65536)\n"
+    "  --block B           aligned-block share (default 0)\n"
     "  --input FILE        start from these points ('x y z'); --iterations 1 only measures; --order orders\n"
     "                      them by elimination first\n"
     "  --standalone FILE   'n energy' lines: the standalone energies the ratios refer to\n"
@@ -42,7 +44,8 @@ const char* kHelp =
 int run(int argc, char** argv) {
   sbn::Args args(argc, argv,
                  {"n", "seed", "candidates", "min-prefix", "every", "power-of-two", "full-set", "iterations", "stall",
-                  "out", "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label"},
+                  "out", "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label",
+                  "insertion", "pool", "block"},
                  {"order", "help"});
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
@@ -60,6 +63,11 @@ int run(int argc, char** argv) {
   o.weights.every_prefix = args.number("every", 1, 0, 1e9);
   o.weights.power_of_two = args.number("power-of-two", 0, 0, 1e9);
   o.weights.full_set = args.number("full-set", 0, 0, 1e9);
+  o.weights.block = args.number("block", 0, 0, 1e9);
+  o.pool = uint32_t(args.integer("pool", 65536, 1, 1 << 24));
+  const std::string insertion = args.get("insertion", "gap");
+  if (insertion != "gap" && insertion != "greedy") throw sbn::UsageError("--insertion: gap or greedy");
+  o.insertion = insertion == "greedy" ? sbn::Insertion::GreedySum : sbn::Insertion::LargestGap;
   o.descent.max_iterations = uint32_t(args.integer("iterations", 3000, 1, 1000000));
   o.descent.objective_stall = args.number("stall", 1e-9, 0, 1);
   o.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
@@ -69,10 +77,10 @@ int run(int argc, char** argv) {
     pts = sbn::read_point_file(args.get("input", ""));
     if (args.has("order")) pts = sbn::order_by_elimination(pts);
     if (o.descent.max_iterations > 1) {  // 1: measure the points as given
-      std::vector<double> w = sbn::prefix_weights(pts.size(), o.weights);
+      sbn::SubsetWeights w = sbn::subset_weights(pts.size(), o.weights);
       if (args.has("only")) {
-        std::fill(w.begin(), w.end(), 0.0);
-        for (uint32_t k : args.integer_list("only", "", 1, uint32_t(pts.size()))) w[k - 1] = 1.0;
+        std::fill(w.prefix.begin(), w.prefix.end(), 0.0);
+        for (uint32_t k : args.integer_list("only", "", 1, uint32_t(pts.size()))) w.prefix[k - 1] = 1.0;
       }
       sbn::ProgressiveResult r = sbn::descend_progressive(pts, w, o.descent);
       std::fprintf(stderr, "descent: %.6f -> %.6f, %u iterations (%s)\n", r.objective_before, r.objective_after,
@@ -112,6 +120,11 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "  k=%u ratio=%.5f to_standalone=%.5f\n", k, ratios.ratio[k - 16], rs);
   }
   double full_rs = standalone.count(n) ? e[n - 1] / standalone[n] : 0;
+  for (const auto& b : sbn::prefix_bands(e))
+    std::fprintf(stderr, "  band [%u,%u]: median %.4f worst %.4f (k=%u)\n", b.from, b.to, b.median, b.worst, b.worst_at);
+  for (const auto& b : sbn::block_summaries(pts))
+    std::fprintf(stderr, "  blocks K=%u x%u: median %.4f worst %.4f (t=%u)\n", b.from, b.count, b.median, b.worst,
+                 b.worst_at);
   // One CSV row: label,N,seconds,worst_ratio,worst_k,median_ratio,worst_pow2_to_standalone,its k,full_to_standalone
   std::printf("%s,%u,%.1f,%.5f,%u,%.5f,%.5f,%u,%.5f\n", args.get("label", "-").c_str(), n, seconds, ratios.worst,
               ratios.worst_k, ratios.median, worst_pow2, worst_pow2_k, full_rs);

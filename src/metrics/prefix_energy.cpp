@@ -53,4 +53,52 @@ PrefixRatios prefix_ratios(const std::vector<double>& energies, uint32_t from) {
   return r;
 }
 
+std::vector<double> block_energies(const Points& points, uint32_t block) {
+  if (block < 1) throw std::invalid_argument("block_energies: blocks need at least one point");
+  const size_t count = points.size() / block;
+  std::vector<double> out(count);
+  for (size_t t = 0; t < count; ++t) {
+    Points b(points.begin() + long(t * block), points.begin() + long((t + 1) * block));
+    out[t] = prefix_energies(b).back();
+  }
+  return out;
+}
+
+namespace {
+
+RatioSummary summarise(const std::vector<double>& ratio, uint32_t from, uint32_t to, uint32_t first_at) {
+  RatioSummary s{from, to, uint32_t(ratio.size())};
+  for (size_t i = 0; i < ratio.size(); ++i)
+    if (ratio[i] > s.worst) s.worst = ratio[i], s.worst_at = first_at + uint32_t(i);
+  std::vector<double> sorted = ratio;
+  std::nth_element(sorted.begin(), sorted.begin() + long(sorted.size() / 2), sorted.end());
+  s.median = sorted[sorted.size() / 2];  // the upper middle one, as prefix_ratios
+  return s;
+}
+
+}  // namespace
+
+std::vector<RatioSummary> prefix_bands(const std::vector<double>& energies) {
+  const uint32_t n = uint32_t(energies.size());
+  std::vector<RatioSummary> out;
+  for (uint32_t lo = 16; lo <= n; lo *= 4) {
+    const uint32_t hi = 4 * lo >= n ? n : 4 * lo - 1;  // the last band ends at N
+    std::vector<double> r;
+    for (uint32_t k = lo; k <= hi; ++k) r.push_back(energies[k - 1] / conjectured_optimum(k));
+    out.push_back(summarise(r, lo, hi, lo));
+    if (hi == n) break;
+  }
+  return out;
+}
+
+std::vector<RatioSummary> block_summaries(const Points& points) {
+  std::vector<RatioSummary> out;
+  for (uint32_t k = 16; 2 * size_t(k) <= points.size(); k *= 2) {
+    std::vector<double> r;
+    for (double e : block_energies(points, k)) r.push_back(e / conjectured_optimum(k));
+    out.push_back(summarise(r, k, k, 0));
+  }
+  return out;
+}
+
 }  // namespace sbn

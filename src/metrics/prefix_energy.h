@@ -23,4 +23,21 @@ struct PrefixRatios {
 };
 PrefixRatios prefix_ratios(const std::vector<double>& energies, uint32_t from);
 
+// Eq. 4 of every complete aligned block [tK, (t+1)K) of an ordered set, t = 0 .. N/K - 1: what
+// frame t of a renderer that takes K directions a frame from the table sees. O(N K), double,
+// renormalised as prefix_energies. Throws std::invalid_argument for K < 1.
+std::vector<double> block_energies(const Points& points, uint32_t block);
+
+// Ratios to the optimum over the points' prefixes in the bands [16, 63], [64, 255], ... (each
+// 4 x the one before, the last ending at N) and over the aligned blocks of each power-of-two
+// size from 16 to N/2: the figures the bake reports for a progressive table.
+struct RatioSummary {
+  uint32_t from = 0, to = 0;  // band of prefix sizes, or the block size twice
+  uint32_t count = 0;         // prefixes or blocks summarised
+  double median = 0, worst = 0;
+  uint32_t worst_at = 0;  // the worst prefix's k, or the worst block's t
+};
+std::vector<RatioSummary> prefix_bands(const std::vector<double>& prefix_energies);
+std::vector<RatioSummary> block_summaries(const Points& points);
+
 }  // namespace sbn

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 
 #include "sets/basic_sets.h"
@@ -31,6 +32,57 @@ void insert_in_gaps(Points& points, uint32_t count, uint32_t candidates, uint64_
   }
 }
 
+namespace {
+
+double chord_sum_to(const Points& points, const glm::dvec3& q) {
+  double s = 0;
+  for (const auto& p : points) s += glm::length(q - p);
+  return s;
+}
+
+// A few steps of projected gradient ascent of the summed chord from q, each kept only if it
+// gains: the pool's best is within a pool spacing of the maximum, this closes that gap.
+glm::dvec3 refine_greedy(const Points& points, glm::dvec3 q, double step) {
+  double best = chord_sum_to(points, q);
+  for (int it = 0; it < 12 && step > 1e-7; ++it) {
+    glm::dvec3 g{0.0};
+    for (const auto& p : points) {
+      glm::dvec3 d = q - p;
+      double r = glm::length(d);
+      if (r > 0) g += d / r;
+    }
+    g -= glm::dot(g, q) * q;  // tangent part
+    double gl = glm::length(g);
+    if (!(gl > 0)) break;
+    glm::dvec3 c = glm::normalize(q + (step / gl) * g);
+    double v = chord_sum_to(points, c);
+    if (v > best) best = v, q = c, step *= 1.5;
+    else step *= 0.3;
+  }
+  return q;
+}
+
+}  // namespace
+
+void insert_greedy(Points& points, uint32_t count, uint32_t pool_size, uint64_t seed) {
+  if (pool_size < 1) throw std::invalid_argument("insert_greedy: the pool needs at least one point");
+  const Points pool = random_points(pool_size, seed);
+  const long m = long(pool.size());
+  std::vector<double> sum(size_t(m), 0.0);  // summed chord from each pool point to the set
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < m; ++c) sum[size_t(c)] = chord_sum_to(points, pool[size_t(c)]);
+  const double spacing = std::sqrt(4.0 * std::numbers::pi / double(m));
+  for (uint32_t added = 0; added < count; ++added) {
+    long pick = 0;
+    for (long c = 1; c < m; ++c)
+      if (sum[size_t(c)] > sum[size_t(pick)]) pick = c;
+    glm::dvec3 q = points.empty() ? pool[size_t(pick)] : refine_greedy(points, pool[size_t(pick)], spacing);
+    points.push_back(q);
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < m; ++c) sum[size_t(c)] += glm::length(pool[size_t(c)] - q);
+  }
+}
+
 ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
   if (n < 2) throw std::invalid_argument("build_progressive: needs at least 2 points");
   if (o.first_level < 2) throw std::invalid_argument("build_progressive: the first level needs at least 2 points");
@@ -46,20 +98,23 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
   settings.on_iteration = nullptr;
   for (size_t level = 0; level < sizes.size(); ++level) {
     uint32_t size = sizes[level];
-    if (level == 0)
+    const uint32_t add = size - uint32_t(b.points.size());
+    if (o.insertion == Insertion::GreedySum)
+      insert_greedy(b.points, add, o.pool, o.seed + level);
+    else if (level == 0)
       b.points = random_points(size, o.seed);
     else
-      insert_in_gaps(b.points, size - uint32_t(b.points.size()), o.candidates, o.seed + level);
+      insert_in_gaps(b.points, add, o.candidates, o.seed + level);
     // The full-set weight belongs to the table's N only: given to every level's top it pulls
     // each power of two towards its own standalone optimum at the cost of the one before.
     PrefixWeights weights = o.weights;
     if (level + 1 < sizes.size()) weights.full_set = 0;
     settings.frozen = o.movable_levels > 0 && level >= o.movable_levels ? sizes[level - o.movable_levels] : 0;
-    ProgressiveResult r = descend_progressive(b.points, prefix_weights(size, weights), settings);
+    ProgressiveResult r = descend_progressive(b.points, subset_weights(size, weights), settings);
     b.points = std::move(r.points);
     for (uint32_t pass = 0; pass < o.reorder_passes && level > 0; ++pass) {
       order_tail_by_elimination(b.points, sizes[level - 1]);
-      ProgressiveResult again = descend_progressive(b.points, prefix_weights(size, weights), settings);
+      ProgressiveResult again = descend_progressive(b.points, subset_weights(size, weights), settings);
       b.points = std::move(again.points);
       r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
       r.objective_after = again.objective_after, r.stop = again.stop;
@@ -79,7 +134,7 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
       order_tail_by_elimination(prefix, sizes[level - 1]);
       std::copy(prefix.begin(), prefix.end(), b.points.begin());
     }
-    ProgressiveResult r = descend_progressive(b.points, prefix_weights(n, o.weights), settings);
+    ProgressiveResult r = descend_progressive(b.points, subset_weights(n, o.weights), settings);
     b.points = std::move(r.points);
     ProgressiveLevel l{
         n, r.iterations, r.evaluations, "final pass: " + r.stop, r.objective_before, r.objective_after, r.seconds};

@@ -1,8 +1,11 @@
 #pragma once
 // Builds a progressive table: levels of doubling size (16, 32, ..., N). Each level keeps the
-// points of the one before, inserts the new ones into the largest gaps (best candidate of a
-// few seeded random ones), then descends the prefix-weighted objective over all points so far
-// (progressive_descent.h). The order of the points is the order of insertion.
+// points of the one before and appends the new ones, either greedily (each the point of a
+// seeded random pool farthest in summed chord from all points so far, then refined: the
+// greedy eq. 4 sequence) or into the largest gaps (best of a few seeded random candidates).
+// It then descends the objective over the weighted prefixes and aligned blocks of all points
+// so far (progressive_descent.h). The order of the points is the order of insertion, unless
+// a reorder pass sorts a level's new points by elimination.
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -12,7 +15,11 @@
 
 namespace sbn {
 
+enum class Insertion { LargestGap, GreedySum };
+
 struct ProgressiveOptions {
+  Insertion insertion = Insertion::LargestGap;
+  uint32_t pool = 65536;        // GreedySum: random candidates, shared by all the points of a level
   uint32_t first_level = 16;    // size of the first level
   double growth = 2.0;          // each level this many times the last (rounded up)
   uint64_t seed = 1;            // of the first level's random start and of the insertion candidates
@@ -43,6 +50,11 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& options
 // Appends `count` points to `points`, each the farthest (largest nearest-neighbour distance)
 // of `candidates` random points drawn from rng seed `seed`.
 void insert_in_gaps(Points& points, uint32_t count, uint32_t candidates, uint64_t seed);
+
+// Appends `count` points to `points`, each maximising its summed chord distance to all points
+// before it (so it lowers eq. 4 of the prefix it ends the most): the best of a pool of `pool`
+// seeded random points, then refined by projected gradient ascent. O((N + pool) count).
+void insert_greedy(Points& points, uint32_t count, uint32_t pool, uint64_t seed);
 
 // Orders a finished set so that its prefixes are even: repeatedly removes the point whose
 // removal leaves the lowest eq. 4 energy (the one with the smallest sum of chords to the

@@ -1,13 +1,14 @@
 #include "simulation/progressive_descent.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 #include "metrics/energy.h"
 #include "metrics/prefix_energy.h"
-#include "simulation/chord_sum.h"
+#include "simulation/block_chord_sum.h"
 #include "simulation/sphere_lbfgs.h"
 #include "util/conjectured_optimum.h"
 
@@ -26,42 +27,59 @@ std::vector<double> prefix_weights(size_t n, const PrefixWeights& w) {
   return out;
 }
 
+SubsetWeights subset_weights(size_t n, const PrefixWeights& w) {
+  SubsetWeights out{prefix_weights(n, w), std::vector<double>(n > 1 ? std::bit_width(n - 1) + 1 : 1, 0.0)};
+  for (size_t m = 0, k = 1; k < n; ++m, k *= 2)
+    if (k >= w.min_prefix && 2 * k <= n) out.block[m] = w.block * double(k / 2);
+  return out;
+}
+
 namespace {
 
-// f(y) = sum_k a_k E_k^2 with a_k = w_k / (E*_k^2 sum w) and E_k^2 = 4/3 - S_k / k^2, S_k the
-// ordered-pair chord sum of the first k points. So f = (4/3) sum a_k - sum_{i<j} 2 c_j r_ij
-// with c_j = sum_{k > j} a_k / k^2: one weighted pair sum.
+size_t complete_blocks(size_t n, size_t m) { return m < 63 ? n >> m : 0; }
+
+double total_weight(size_t n, const SubsetWeights& w) {
+  double total = 0;
+  for (double x : w.prefix) total += x;
+  for (size_t m = 0; m < w.block.size(); ++m) total += w.block[m] * double(complete_blocks(n, m));
+  return total;
+}
+
+// f(y) = sum a E^2 over the weighted subsets with a = w / (E*^2 sum w), and E^2 = 4/3 - S / k^2
+// for a subset of k points, S its ordered-pair chord sum. So f = (4/3) sum a minus the pair
+// sum of 2 r_ij times the a / k^2 of every subset that holds the pair: for prefixes that is
+// c_j = sum_{k > j} a_k / k^2, for blocks a sum over the levels the pair shares.
 struct Problem {
   size_t n;
-  Soa unit, grad;
-  std::vector<double> later_weight;
+  PairWeights pair;
   double constant = 0;
-  Problem(size_t n_, const std::vector<double>& w) : n(n_), unit(n_), grad(n_), later_weight(n_, 0.0) {
-    double total = 0;
-    for (double x : w) total += x;
-    if (!(total > 0)) throw std::invalid_argument("descend_progressive: all prefix weights are zero");
+  Problem(size_t n_, const SubsetWeights& w) : n(n_) {
+    const double total = total_weight(n, w);
+    if (!(total > 0)) throw std::invalid_argument("descend_progressive: all weights are zero");
+    pair.later.assign(n, 0.0);
     double tail = 0;
-    for (size_t k = n; k >= 1; --k) {  // later_weight[j] sums the prefixes k >= j + 1
+    for (size_t k = n; k >= 1; --k) {  // later[j] sums the prefixes k >= j + 1
       double target = conjectured_optimum(k);
-      double a = w[k - 1] / (target * target * total);
+      double a = w.prefix[k - 1] / (target * target * total);
       constant += a * 4.0 / 3.0;
       tail += a / (double(k) * double(k));
-      later_weight[k - 1] = tail;
+      pair.later[k - 1] = tail;
+    }
+    pair.levels = n > 1 ? int(std::bit_width(n - 1)) : 0;
+    const size_t stride = size_t(pair.levels) + 1;
+    pair.shared.assign(n * stride, 0.0);
+    for (size_t m = 0; m < w.block.size() && m <= size_t(pair.levels); ++m) {
+      if (w.block[m] == 0) continue;
+      const double k = double(size_t(1) << m), target = conjectured_optimum(size_t(1) << m);
+      const double a = w.block[m] / (target * target * total);
+      constant += a * 4.0 / 3.0 * double(complete_blocks(n, m));
+      for (size_t i = 0; i < n; ++i) {
+        if ((((i >> m) + 1) << m) > n) continue;  // i's block of this size is not complete
+        for (size_t level = 0; level <= m; ++level) pair.shared[i * stride + level] += a / (k * k);
+      }
     }
   }
 };
-
-double objective(const Points& points, const std::vector<double>& w) {
-  std::vector<double> e = prefix_energies(points);
-  double total = 0, f = 0;
-  for (size_t k = 1; k <= points.size(); ++k) {
-    if (w[k - 1] == 0) continue;
-    double r = e[k - 1] / conjectured_optimum(k);
-    f += w[k - 1] * r * r;
-    total += w[k - 1];
-  }
-  return f / total;
-}
 
 double since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -69,15 +87,39 @@ double since(std::chrono::steady_clock::time_point t) {
 
 }  // namespace
 
-ProgressiveResult descend_progressive(const Points& start, const std::vector<double>& weights,
+double progressive_objective(const Points& points, const SubsetWeights& w) {
+  const size_t n = points.size();
+  std::vector<double> e = prefix_energies(points);
+  double f = 0;
+  for (size_t k = 1; k <= n; ++k) {
+    if (w.prefix[k - 1] == 0) continue;
+    double r = e[k - 1] / conjectured_optimum(k);
+    f += w.prefix[k - 1] * r * r;
+  }
+  for (size_t m = 0; m < w.block.size(); ++m) {
+    if (w.block[m] == 0 || complete_blocks(n, m) == 0) continue;
+    for (double b : block_energies(points, uint32_t(1) << m)) {
+      double r = b / conjectured_optimum(size_t(1) << m);
+      f += w.block[m] * r * r;
+    }
+  }
+  return f / total_weight(n, w);
+}
+
+ProgressiveResult descend_progressive(const Points& start, const std::vector<double>& prefix_weights,
+                                      const ProgressiveSettings& s) {
+  return descend_progressive(start, SubsetWeights{prefix_weights, {}}, s);
+}
+
+ProgressiveResult descend_progressive(const Points& start, const SubsetWeights& weights,
                                       const ProgressiveSettings& s) {
   const size_t n = start.size();
   if (n < 2) throw std::invalid_argument("descend_progressive: needs at least 2 points");
-  if (weights.size() != n) throw std::invalid_argument("descend_progressive: one weight per prefix size");
+  if (weights.prefix.size() != n) throw std::invalid_argument("descend_progressive: one weight per prefix size");
   auto t0 = std::chrono::steady_clock::now();
   const Problem pr(n, weights);
   SphereObjective f = [&pr](const Soa& unit, Soa& grad) {
-    double sum = weighted_chord_sum_and_gradient(unit, pr.later_weight, grad);
+    double sum = pair_weighted_chord_sum_and_gradient(unit, pr.pair, grad);
     for (size_t i = 0; i < grad.x.size(); ++i) grad.x[i] = -grad.x[i], grad.y[i] = -grad.y[i], grad.z[i] = -grad.z[i];
     return pr.constant - sum;
   };
@@ -91,10 +133,10 @@ ProgressiveResult descend_progressive(const Points& start, const std::vector<dou
   SphereLbfgsResult run = minimize_on_sphere(start, f, ls, "descend_progressive");
 
   ProgressiveResult r;
-  r.objective_before = objective(start, weights);
+  r.objective_before = progressive_objective(start, weights);
   r.points = std::move(run.points);
   r.stop = run.stop;
-  r.objective_after = objective(r.points, weights);
+  r.objective_after = progressive_objective(r.points, weights);
   if (!(r.objective_after <= r.objective_before)) {  // never hand back a worse set
     r.points.assign(start.begin(), start.end());
     for (auto& p : r.points) p = glm::normalize(p);

@@ -1,5 +1,6 @@
 add_executable(metrics_tests peer_sets_test.cpp geometry_metrics_test.cpp spectrum_test.cpp integration_test.cpp
-               structure_test.cpp energy_descent_test.cpp progressive_test.cpp)
+               structure_test.cpp energy_descent_test.cpp progressive_test.cpp
+               progressive_blocks_test.cpp)
 target_link_libraries(metrics_tests PRIVATE sbn_quality sbn_peers sbn_descent GTest::gtest_main)
 gtest_discover_tests(metrics_tests TEST_PREFIX metrics. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
 
