@@ -2,6 +2,7 @@
 // ratio of every prefix's eq. 4 energy to the conjectured optimum and (with --standalone DIR)
 // to the standalone table of the same size. The measurements behind docs/progressive.md.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -34,7 +35,9 @@ const char* kHelp =
     "  --growth G          level growth (default 2)           --movable L      only the last L levels move\n"
     "  --candidates C      insertion candidates (default 8)   --only K,K,...   with --input: weight only these k\n"
     "  --insertion I       gap (default) or greedy            --pool P         greedy pool (default 65536)\n"
-    "  --block B           aligned-block share (default 0)\n"
+    "  --block B           aligned-block share (default 0)   --emphasis R,P   R rounds pressing the worst, power P\n"
+    "  --greedy-sequence   no levels and no descent: the greedy chord-sum sequence of N points\n"
+    "                      from a pool of --pool points (the s = -1 greedy energy sequence)\n"
     "  --input FILE        start from these points ('x y z'); --iterations 1 only measures; --order orders\n"
     "                      them by elimination first\n"
     "  --standalone FILE   'n energy' lines: the standalone energies the ratios refer to\n"
@@ -45,8 +48,8 @@ int run(int argc, char** argv) {
   sbn::Args args(argc, argv,
                  {"n", "seed", "candidates", "min-prefix", "every", "power-of-two", "full-set", "iterations", "stall",
                   "out", "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label",
-                  "insertion", "pool", "block"},
-                 {"order", "help"});
+                  "insertion", "pool", "block", "emphasis"},
+                 {"order", "help", "greedy-sequence"});
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
     return 0;
@@ -64,6 +67,11 @@ int run(int argc, char** argv) {
   o.weights.power_of_two = args.number("power-of-two", 0, 0, 1e9);
   o.weights.full_set = args.number("full-set", 0, 0, 1e9);
   o.weights.block = args.number("block", 0, 0, 1e9);
+  if (args.has("emphasis")) {
+    std::vector<uint32_t> e = args.integer_list("emphasis", "", 0, 1000);
+    if (e.size() != 2) throw sbn::UsageError("--emphasis: ROUNDS,POWER");
+    o.emphasis_rounds = e[0], o.emphasis_power = e[1];
+  }
   o.pool = uint32_t(args.integer("pool", 65536, 1, 1 << 24));
   const std::string insertion = args.get("insertion", "gap");
   if (insertion != "gap" && insertion != "greedy") throw sbn::UsageError("--insertion: gap or greedy");
@@ -73,7 +81,11 @@ int run(int argc, char** argv) {
   o.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
   sbn::Points pts;
   double seconds = 0;
-  if (args.has("input")) {
+  if (args.has("greedy-sequence")) {
+    auto t0 = std::chrono::steady_clock::now();
+    sbn::insert_greedy(pts, n, o.pool, o.seed);
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  } else if (args.has("input")) {
     pts = sbn::read_point_file(args.get("input", ""));
     if (args.has("order")) pts = sbn::order_by_elimination(pts);
     if (o.descent.max_iterations > 1) {  // 1: measure the points as given

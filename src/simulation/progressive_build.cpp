@@ -119,6 +119,14 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
       r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
       r.objective_after = again.objective_after, r.stop = again.stop;
     }
+    for (uint32_t round = 0; round < o.emphasis_rounds; ++round) {
+      SubsetWeights pressed = emphasise_worst(b.points, weights, o.emphasis_power);
+      ProgressiveResult again = descend_progressive(b.points, pressed, settings);
+      b.points = std::move(again.points);
+      r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
+      r.stop = again.stop;
+      r.objective_after = progressive_objective(b.points, subset_weights(size, weights));
+    }
     ProgressiveLevel l{size, r.iterations, r.evaluations, r.stop, r.objective_before, r.objective_after, r.seconds};
     b.levels.push_back(l);
     if (o.log) {

@@ -27,23 +27,59 @@ std::vector<double> prefix_weights(size_t n, const PrefixWeights& w) {
   return out;
 }
 
-SubsetWeights subset_weights(size_t n, const PrefixWeights& w) {
-  SubsetWeights out{prefix_weights(n, w), std::vector<double>(n > 1 ? std::bit_width(n - 1) + 1 : 1, 0.0)};
-  for (size_t m = 0, k = 1; k < n; ++m, k *= 2)
-    if (k >= w.min_prefix && 2 * k <= n) out.block[m] = w.block * double(k / 2);
-  return out;
-}
-
 namespace {
 
 size_t complete_blocks(size_t n, size_t m) { return m < 63 ? n >> m : 0; }
 
+double block_weight(const SubsetWeights& w, size_t m, size_t t) {
+  return m < w.block.size() && t < w.block[m].size() ? w.block[m][t] : 0.0;
+}
+
 double total_weight(size_t n, const SubsetWeights& w) {
   double total = 0;
   for (double x : w.prefix) total += x;
-  for (size_t m = 0; m < w.block.size(); ++m) total += w.block[m] * double(complete_blocks(n, m));
+  for (size_t m = 0; m < w.block.size(); ++m)
+    for (size_t t = 0; t < complete_blocks(n, m); ++t) total += block_weight(w, m, t);
   return total;
 }
+
+double median_of(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+SubsetWeights subset_weights(size_t n, const PrefixWeights& w) {
+  SubsetWeights out{prefix_weights(n, w), std::vector<std::vector<double>>(n > 1 ? std::bit_width(n - 1) + 1 : 1)};
+  for (size_t m = 0, k = 1; k < n; ++m, k *= 2)
+    if (k >= w.min_prefix && 2 * k <= n && w.block > 0) out.block[m].assign(n / k, w.block * double(k / 2));
+  return out;
+}
+
+SubsetWeights emphasise_worst(const Points& points, const PrefixWeights& w, double power) {
+  const size_t n = points.size();
+  const SubsetWeights base = subset_weights(n, w);
+  SubsetWeights out = base;
+  std::vector<double> e = prefix_energies(points), ratio;
+  const size_t from = std::max<size_t>(w.min_prefix, 1);
+  for (size_t k = from; k <= n; ++k) ratio.push_back(e[k - 1] / conjectured_optimum(k));
+  if (!ratio.empty() && w.every_prefix > 0) {
+    const double med = median_of(ratio);
+    for (size_t k = from; k <= n; ++k)
+      out.prefix[k - 1] += w.every_prefix * (std::pow(ratio[k - from] / med, power) - 1.0);
+  }
+  for (size_t m = 0; m < base.block.size(); ++m) {
+    if (base.block[m].empty() || complete_blocks(n, m) == 0) continue;
+    std::vector<double> r;
+    for (double b : block_energies(points, uint32_t(1) << m)) r.push_back(b / conjectured_optimum(size_t(1) << m));
+    const double med = median_of(r);
+    for (size_t t = 0; t < r.size() && t < out.block[m].size(); ++t) out.block[m][t] *= std::pow(r[t] / med, power);
+  }
+  return out;
+}
+
+namespace {
 
 // f(y) = sum a E^2 over the weighted subsets with a = w / (E*^2 sum w), and E^2 = 4/3 - S / k^2
 // for a subset of k points, S its ordered-pair chord sum. So f = (4/3) sum a minus the pair
@@ -69,13 +105,13 @@ struct Problem {
     const size_t stride = size_t(pair.levels) + 1;
     pair.shared.assign(n * stride, 0.0);
     for (size_t m = 0; m < w.block.size() && m <= size_t(pair.levels); ++m) {
-      if (w.block[m] == 0) continue;
       const double k = double(size_t(1) << m), target = conjectured_optimum(size_t(1) << m);
-      const double a = w.block[m] / (target * target * total);
-      constant += a * 4.0 / 3.0 * double(complete_blocks(n, m));
-      for (size_t i = 0; i < n; ++i) {
-        if ((((i >> m) + 1) << m) > n) continue;  // i's block of this size is not complete
-        for (size_t level = 0; level <= m; ++level) pair.shared[i * stride + level] += a / (k * k);
+      for (size_t t = 0; t < complete_blocks(n, m); ++t) {
+        const double a = block_weight(w, m, t) / (target * target * total);
+        if (a == 0) continue;
+        constant += a * 4.0 / 3.0;
+        for (size_t i = t << m; i < (t + 1) << m; ++i)
+          for (size_t level = 0; level <= m; ++level) pair.shared[i * stride + level] += a / (k * k);
       }
     }
   }
@@ -97,10 +133,11 @@ double progressive_objective(const Points& points, const SubsetWeights& w) {
     f += w.prefix[k - 1] * r * r;
   }
   for (size_t m = 0; m < w.block.size(); ++m) {
-    if (w.block[m] == 0 || complete_blocks(n, m) == 0) continue;
-    for (double b : block_energies(points, uint32_t(1) << m)) {
-      double r = b / conjectured_optimum(size_t(1) << m);
-      f += w.block[m] * r * r;
+    if (w.block[m].empty() || complete_blocks(n, m) == 0) continue;
+    std::vector<double> b = block_energies(points, uint32_t(1) << m);
+    for (size_t t = 0; t < b.size(); ++t) {
+      double r = b[t] / conjectured_optimum(size_t(1) << m);
+      f += block_weight(w, m, t) * r * r;
     }
   }
   return f / total_weight(n, w);

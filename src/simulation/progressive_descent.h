@@ -27,13 +27,21 @@ struct PrefixWeights {
 // Weight w_k per prefix size k (index k - 1), zero below min_prefix.
 std::vector<double> prefix_weights(size_t n, const PrefixWeights& w);
 
-// What the descent weighs: one weight per prefix size (index k - 1) and one per aligned block
-// of each size 2^m (index m; every complete block of that size gets it).
+// What the descent weighs: one weight per prefix size (index k - 1) and one per complete
+// aligned block: block[m][t] for the block [t 2^m, (t + 1) 2^m). Missing entries weigh 0.
 struct SubsetWeights {
   std::vector<double> prefix;
-  std::vector<double> block;
+  std::vector<std::vector<double>> block;
 };
 SubsetWeights subset_weights(size_t n, const PrefixWeights& w);
+
+// subset_weights(N, w) with each prefix's every_prefix share and each block's weight
+// multiplied by (ratio / median ratio of its kind)^power, the ratio being the subset's E / E*
+// in `points` and the kinds the prefixes and each block size: the next round of a descent
+// that presses on the worst subsets (multiplicative weights). The extra weights of the powers
+// of two and the full set stay as they are: those prefixes are far below the median ratio and
+// would otherwise lose their weight.
+SubsetWeights emphasise_worst(const Points& points, const PrefixWeights& w, double power);
 
 struct ProgressiveSettings {
   uint32_t max_iterations = 3000;

@@ -3,6 +3,7 @@
 // blocks, and the greedy insertion.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 
@@ -94,16 +95,18 @@ TEST(ProgressiveDescent, BlockObjectiveEqualsItsDefinitionAndFalls) {
   pw.block = 1.0;
   SubsetWeights w = subset_weights(n, pw);
   ASSERT_EQ(w.block.size(), 9u);
-  EXPECT_EQ(w.block[3], 0.0);        // K = 8 < min_prefix
-  EXPECT_EQ(w.block[4], 8.0);        // K = 16: 1 x 16 / 2
-  EXPECT_EQ(w.block[7], 64.0);       // K = 128 = N / 2
-  EXPECT_EQ(w.block[8], 0.0);        // K = N is the full set, not a block
+  EXPECT_TRUE(w.block[3].empty());  // K = 8 < min_prefix
+  ASSERT_EQ(w.block[4].size(), 16u);
+  EXPECT_EQ(w.block[4][5], 8.0);    // K = 16: 1 x 16 / 2
+  ASSERT_EQ(w.block[7].size(), 2u);
+  EXPECT_EQ(w.block[7][1], 64.0);   // K = 128 = N / 2
+  EXPECT_TRUE(w.block[8].empty());  // K = N is the full set, not a block
   double f = 0, total = 0;           // the objective written out from its definition
   std::vector<double> e = prefix_energies(start);
   for (size_t k = 16; k <= n; ++k) f += std::pow(e[k - 1] / conjectured_optimum(k), 2), total += 1;
   for (uint32_t m = 4; m <= 7; ++m)
     for (double b : block_energies(start, 1u << m))
-      f += w.block[m] * std::pow(b / conjectured_optimum(1u << m), 2), total += w.block[m];
+      f += w.block[m][0] * std::pow(b / conjectured_optimum(1u << m), 2), total += w.block[m][0];
   EXPECT_NEAR(progressive_objective(start, w), f / total, 1e-12);
   ProgressiveSettings s;
   s.max_iterations = 60;
@@ -115,6 +118,31 @@ TEST(ProgressiveDescent, BlockObjectiveEqualsItsDefinitionAndFalls) {
   for (double b : block_energies(start, 16)) start_worst = std::max(start_worst, b);
   for (double b : block_energies(r.points, 16)) end_worst = std::max(end_worst, b);
   EXPECT_LT(end_worst, 0.7 * start_worst);
+}
+
+TEST(ProgressiveDescent, EmphasisingTheWorstRaisesTheirWeights) {
+  Points p = random_points(128, 12);
+  PrefixWeights pw;
+  pw.block = 1.0;
+  pw.power_of_two = 8;
+  SubsetWeights base = subset_weights(128, pw), w = emphasise_worst(p, pw, 8.0);
+  std::vector<double> e = block_energies(p, 16);
+  size_t worst = std::max_element(e.begin(), e.end()) - e.begin(), best = std::min_element(e.begin(), e.end()) - e.begin();
+  EXPECT_GT(w.block[4][worst], base.block[4][worst]);
+  EXPECT_LT(w.block[4][best], base.block[4][best]);
+  EXPECT_EQ(w.prefix[10], 0.0);  // unweighted prefixes stay unweighted
+  std::vector<double> pe = prefix_energies(p);
+  size_t kw = 16;
+  for (size_t k = 16; k <= 128; ++k)
+    if (pe[k - 1] / conjectured_optimum(k) > pe[kw - 1] / conjectured_optimum(kw)) kw = k;
+  EXPECT_GT(w.prefix[kw - 1], base.prefix[kw - 1]);
+  // The power of two keeps its extra weight (8 x 32), whatever its ratio: only its every-prefix
+  // share (1) is scaled.
+  std::vector<double> r;
+  for (size_t k = 16; k <= 128; ++k) r.push_back(pe[k - 1] / conjectured_optimum(k));
+  std::nth_element(r.begin(), r.begin() + long(r.size() / 2), r.end());
+  const double med = r[r.size() / 2];
+  EXPECT_NEAR(w.prefix[63], 8.0 * 32 + std::pow(pe[63] / conjectured_optimum(64) / med, 8.0), 1e-9);
 }
 
 TEST(GreedyInsertion, EachPointRaisesTheSummedChordAtLeastAsMuchAsThePoolsBest) {
