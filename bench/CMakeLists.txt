@@ -56,6 +56,9 @@ set_tests_properties(sbn_accuracy_cost_smoke PROPERTIES ENVIRONMENT "${SBN_TEST_
 if(SBN_BUILD_RENDER)
   add_executable(sbn-render-study render_study.cpp)
   target_link_libraries(sbn-render-study PRIVATE sbn_render sbn_cli)
+  # Temporal accumulation over frames of K directions (bench/temporal_study.sh).
+  add_executable(sbn-temporal-study temporal_study.cpp)
+  target_link_libraries(sbn-temporal-study PRIVATE sbn_render sbn_cli sbn_sets)
 endif()
 
 # The progressive-table experiments (docs/progressive.md).

@@ -35,7 +35,8 @@ const char* kHelp =
     "  --growth G          level growth (default 2)           --movable L      only the last L levels move\n"
     "  --candidates C      insertion candidates (default 8)   --only K,K,...   with --input: weight only these k\n"
     "  --insertion I       gap (default) or greedy            --pool P         greedy pool (default 65536)\n"
-    "  --block B           aligned-block share (default 0)   --emphasis R,P   R rounds pressing the worst, power P\n"
+    "  --block B           aligned-block share (default 0)   --emphasis R,P   R multiplicative-weight rounds, power P\n"
+    "  --targets P,B,W,F   their targets (x1000): prefix, block, power of two and full set to standalone\n"
     "  --greedy-sequence   no levels and no descent: the greedy chord-sum sequence of N points\n"
     "                      from a pool of --pool points (the s = -1 greedy energy sequence)\n"
     "  --input FILE        start from these points ('x y z'); --iterations 1 only measures; --order orders\n"
@@ -48,7 +49,7 @@ int run(int argc, char** argv) {
   sbn::Args args(argc, argv,
                  {"n", "seed", "candidates", "min-prefix", "every", "power-of-two", "full-set", "iterations", "stall",
                   "out", "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label",
-                  "insertion", "pool", "block", "emphasis"},
+                  "insertion", "pool", "block", "emphasis", "targets"},
                  {"order", "help", "greedy-sequence"});
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
@@ -72,6 +73,12 @@ int run(int argc, char** argv) {
     if (e.size() != 2) throw sbn::UsageError("--emphasis: ROUNDS,POWER");
     o.emphasis_rounds = e[0], o.emphasis_power = e[1];
   }
+  if (args.has("targets")) {
+    std::vector<uint32_t> t = args.integer_list("targets", "", 1000, 100000);
+    if (t.size() != 4) throw sbn::UsageError("--targets: PREFIX,BLOCK,POWER,FULL in thousandths");
+    o.targets.prefix = t[0] / 1000.0, o.targets.block = t[1] / 1000.0;
+    o.targets.power = t[2] / 1000.0, o.targets.full = t[3] / 1000.0;
+  }
   o.pool = uint32_t(args.integer("pool", 65536, 1, 1 << 24));
   const std::string insertion = args.get("insertion", "gap");
   if (insertion != "gap" && insertion != "greedy") throw sbn::UsageError("--insertion: gap or greedy");
@@ -79,6 +86,17 @@ int run(int argc, char** argv) {
   o.descent.max_iterations = uint32_t(args.integer("iterations", 3000, 1, 1000000));
   o.descent.objective_stall = args.number("stall", 1e-9, 0, 1);
   o.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
+  // Standalone energies ("n energy" lines): the best single set of each size we have.
+  std::map<uint32_t, double> standalone;
+  if (args.has("standalone")) {
+    std::ifstream in(args.get("standalone", ""));
+    if (!in) throw sbn::UsageError("--standalone: cannot read " + args.get("standalone", ""));
+    uint32_t k;
+    double ek;
+    while (in >> k >> ek) standalone[k] = ek;
+  }
+  for (const auto& [k, ek] : standalone) o.targets.standalone[k] = ek / sbn::conjectured_optimum(k);
+
   sbn::Points pts;
   double seconds = 0;
   if (args.has("greedy-sequence")) {
@@ -114,15 +132,6 @@ int run(int argc, char** argv) {
     char line[96];
     std::snprintf(line, sizeof line, "%u,%.12e,%.6f\n", k, e[k - 1], ratios.ratio[k - 16]);
     csv += line;
-  }
-  // Standalone energies ("n energy" lines): the best single set of each size we have.
-  std::map<uint32_t, double> standalone;
-  if (args.has("standalone")) {
-    std::ifstream in(args.get("standalone", ""));
-    if (!in) throw sbn::UsageError("--standalone: cannot read " + args.get("standalone", ""));
-    uint32_t k;
-    double ek;
-    while (in >> k >> ek) standalone[k] = ek;
   }
   double worst_pow2 = 0;
   uint32_t worst_pow2_k = 0;

@@ -32,6 +32,8 @@ const char* kHelp =
     "  --width W --height H      default 64 x 64\n"
     "  --reference-directions K  default 16384; the check reference has 4 K and 4 x 4 sub-texels\n"
     "  --exposure X              tone mapping for SSIM (default 1)\n"
+    "  --frame T                 progressive sets: frame T of K = n directions a frame, the aligned\n"
+    "                            block [T n, (T + 1) n) instead of the first n points\n"
     "Appends rows scene,env,regime,set,n,rotation,ssim,rmse,seconds (regime: stored, global,\n"
     "pixel, or reference-check) to the CSV, with a header if the file is new.\n";
 
@@ -50,7 +52,7 @@ int study(int argc, char** argv) {
   using namespace sbn;
   using namespace sbn::render;
   std::set<std::string> options = {
-      "scene", "env", "out", "sets", "sizes", "rotations", "width", "height", "reference-directions", "exposure"};
+      "scene", "env", "out", "sets", "sizes", "rotations", "width", "height", "reference-directions", "exposure", "frame"};
   std::set<std::string> flags = {"help"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
@@ -72,6 +74,11 @@ int study(int argc, char** argv) {
   check.directions = 4 * qp.directions;
   check.subsamples = 4;
   const float exposure = float(args.number("exposure", 1.0, 0.0, 1e6));
+  const uint32_t frame = uint32_t(args.integer("frame", 0, 0, 1u << 20));
+  for (const auto& [v, n] : variants)
+    if (v->progressive && (uint64_t(frame) + 1) * n > v->n)
+      throw UsageError("--frame " + std::to_string(frame) + ": " + v->name + " holds " + std::to_string(v->n / n) +
+                       " frames of " + std::to_string(n));
   const std::string scene_path = args.get("scene", "");
   const std::string scene_name = base_name(scene_path);
   Scene scene = load_gltf(scene_path);
@@ -118,6 +125,7 @@ int study(int argc, char** argv) {
     for (const auto& [v, n] : variants) {
       RenderOptions o = base;
       o.sample_count = v->progressive ? n : 0;
+      if (v->progressive) o.first_sample = frame * n;
       measure("stored", *v, o, 0, reference);
       o.rotate = true;
       for (uint32_t r = 1; r <= rotations; ++r) {

@@ -27,6 +27,8 @@ const char* kHelp =
     "  --set S              sbn (default), fibonacci, hammersley, sobol, lp, random, or\n"
     "                       sbn-progressive: the first N points of one progressive table, any N\n"
     "                       up to its size (docs/progressive.md)\n"
+    "  --frame T            sbn-progressive: frame T of a renderer taking N directions a frame,\n"
+    "                       the aligned block of points [T N, (T + 1) N); N a power of two\n"
     "  --reference          the reference: a quadrature of the environment map itself\n"
     "                       (every texel, bright ones split into sub-texels; docs/rendering.md)\n"
     "  --reference-directions K  its directions (default 16384)\n"
@@ -48,6 +50,7 @@ int render_main(int argc, char** argv) {
                                    "env",
                                    "out",
                                    "samples",
+                                   "frame",
                                    "set",
                                    "width",
                                    "height",
@@ -92,6 +95,16 @@ int render_main(int argc, char** argv) {
   ro.env_intensity = float(args.number("env-intensity", 1.0, 0.0, 1e6));
   ro.samples_per_dispatch = uint32_t(args.integer("samples-per-dispatch", 0, 0, 1u << 20));
   if (table && table->progressive) ro.sample_count = uint32_t(args.integer("samples", 32, 1, 1u << 20));
+  if (args.has("frame")) {
+    if (!table || !table->progressive) throw UsageError("--frame needs --set sbn-progressive");
+    const uint32_t k = ro.sample_count;
+    if ((k & (k - 1)) != 0) throw UsageError("--frame: --samples must be a power of two (aligned blocks)");
+    const uint64_t frame = uint64_t(args.integer("frame", 0, 0, UINT32_MAX));
+    if ((frame + 1) * k > table->n)
+      throw UsageError("--frame " + std::to_string(frame) + ": " + std::string(table->name) + " holds " +
+                       std::to_string(table->n / k) + " frames of " + std::to_string(k));
+    ro.first_sample = uint32_t(frame * k);
+  }
   const float exposure = float(args.number("exposure", 1.0, 0.0, 1e6));
   const std::string prefix = args.get("out", "");
   check_output_prefix(prefix);  // before a render that can take minutes
@@ -118,7 +131,10 @@ int render_main(int argc, char** argv) {
   } else {
     r = renderer.render(*table, ro);
     n = ro.sample_count ? ro.sample_count : table->n;
-    name = table->progressive ? std::string(table->name) + " first " + std::to_string(n) : std::string(table->name);
+    name = !table->progressive ? std::string(table->name)
+           : ro.first_sample ? std::string(table->name) + " frame " + std::to_string(ro.first_sample / n) + " of " +
+                                   std::to_string(n)
+                             : std::string(table->name) + " first " + std::to_string(n);
     path = table->in_buffer ? "storage buffer" : "const array";
   }
   write_output_pair(prefix, encode_exr(r.image), encode_png(r.image, exposure));

@@ -128,6 +128,10 @@ RenderResult Renderer::render(const TableVariant& table, const RenderOptions& o)
   if (o.sample_count > table.n)
     throw std::invalid_argument(std::string(table.name) + " has " + std::to_string(table.n) + " points, not " +
                                 std::to_string(o.sample_count));
+  if (o.first_sample > 0 && (o.sample_count == 0 || o.first_sample > table.n - o.sample_count))
+    throw std::invalid_argument(std::string(table.name) + " has " + std::to_string(table.n) + " points: samples " +
+                                std::to_string(o.first_sample) + " .. " +
+                                std::to_string(uint64_t(o.first_sample) + o.sample_count) + " do not fit");
   return run(table.spirv, table.spirv_bytes, o.sample_count ? o.sample_count : table.n, *table_buffer, *no_quadrature,
              false, o);
 }
@@ -136,6 +140,7 @@ RenderResult Renderer::render(const Quadrature& q, const RenderOptions& o) {
   if (o.rotate)
     throw std::invalid_argument("the reference's directions carry the map's radiance and cannot be rotated");
   if (q.size() == 0) throw std::invalid_argument("the reference quadrature is empty");
+  if (o.first_sample != 0) throw std::invalid_argument("the reference uses all of its directions");
   // Any variant's module has the weighted path; its table goes unread.
   const TableVariant& any = table_variants().front();
   auto table_buffer = upload(device_, any.xyz, any.in_buffer ? size_t(any.n) * 12 : 0);
@@ -206,10 +211,11 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
   const uint32_t groups = ((o.width + ri::TILE - 1) / ri::TILE) * ((o.height + ri::TILE - 1) / ri::TILE);
   Commands cmd(device_);
   Timestamps ts(device_, 2);
-  for (uint32_t begin = 0; begin < n || begin == 0; begin += chunk) {
+  const uint32_t first = weighted ? 0u : o.first_sample, end = first + n;
+  for (uint32_t begin = first; begin < end || begin == first; begin += chunk) {
     push.sample_begin = begin;
-    push.sample_end = std::min(n, begin + chunk);
-    push.flags = (begin == 0 ? ri::FLAG_FIRST_DISPATCH : 0u) | (o.global_rotation ? ri::FLAG_GLOBAL_ROTATION : 0u);
+    push.sample_end = std::min(end, begin + chunk);
+    push.flags = (begin == first ? ri::FLAG_FIRST_DISPATCH : 0u) | (o.global_rotation ? ri::FLAG_GLOBAL_ROTATION : 0u);
     VkCommandBuffer cb = cmd.begin();
     ts.reset(cb);
     ts.write(cb, 0);

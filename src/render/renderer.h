@@ -29,6 +29,8 @@ struct RenderOptions {
   float env_intensity = 1.0f;         // scales the environment
   uint32_t samples_per_dispatch = 0;  // 0: about 2^24 / pixels, 1..64
   uint32_t sample_count = 0;          // the table's first K points; 0: all (progressive tables: any K)
+  uint32_t first_sample = 0;          // with sample_count: points [first, first + K), e.g. frame t's
+                                      // block t K (progressive tables' aligned blocks)
   std::optional<Features> features;   // default: scene_features (tests force full_features)
   std::optional<Camera> camera;       // default: the scene's, else frame_scene
 };

@@ -119,9 +119,10 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
       r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
       r.objective_after = again.objective_after, r.stop = again.stop;
     }
+    SubsetEmphasis emphasis(size, weights, o.targets, o.emphasis_power);
     for (uint32_t round = 0; round < o.emphasis_rounds; ++round) {
-      SubsetWeights pressed = emphasise_worst(b.points, weights, o.emphasis_power);
-      ProgressiveResult again = descend_progressive(b.points, pressed, settings);
+      emphasis.update(b.points);
+      ProgressiveResult again = descend_progressive(b.points, emphasis.weights(), settings);
       b.points = std::move(again.points);
       r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
       r.stop = again.stop;

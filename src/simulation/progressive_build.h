@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "simulation/progressive_descent.h"
+#include "simulation/subset_emphasis.h"
 
 namespace sbn {
 
@@ -27,8 +28,9 @@ struct ProgressiveOptions {
   uint32_t reorder_passes = 0;  // per level: reorder the new points by elimination, descend again
   uint32_t movable_levels = 0;  // > 0: only the points of the last this-many levels move
   uint32_t final_passes = 0;    // at the end: reorder every level's points by elimination, descend again
-  uint32_t emphasis_rounds = 0;  // per level: descend again this many times, with emphasise_worst's weights
-  double emphasis_power = 16;    // their exponent
+  uint32_t emphasis_rounds = 0;  // per level: descend again this many times, each time with the
+  double emphasis_power = 8;     // weights of a SubsetEmphasis round of this exponent
+  EmphasisTargets targets;
   PrefixWeights weights;
   ProgressiveSettings descent;                  // per level (on_iteration is ignored)
   std::function<void(const std::string&)> log;  // one line per level, if set

@@ -43,10 +43,6 @@ double total_weight(size_t n, const SubsetWeights& w) {
   return total;
 }
 
-double median_of(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
-  return v[v.size() / 2];
-}
 
 }  // namespace
 
@@ -54,28 +50,6 @@ SubsetWeights subset_weights(size_t n, const PrefixWeights& w) {
   SubsetWeights out{prefix_weights(n, w), std::vector<std::vector<double>>(n > 1 ? std::bit_width(n - 1) + 1 : 1)};
   for (size_t m = 0, k = 1; k < n; ++m, k *= 2)
     if (k >= w.min_prefix && 2 * k <= n && w.block > 0) out.block[m].assign(n / k, w.block * double(k / 2));
-  return out;
-}
-
-SubsetWeights emphasise_worst(const Points& points, const PrefixWeights& w, double power) {
-  const size_t n = points.size();
-  const SubsetWeights base = subset_weights(n, w);
-  SubsetWeights out = base;
-  std::vector<double> e = prefix_energies(points), ratio;
-  const size_t from = std::max<size_t>(w.min_prefix, 1);
-  for (size_t k = from; k <= n; ++k) ratio.push_back(e[k - 1] / conjectured_optimum(k));
-  if (!ratio.empty() && w.every_prefix > 0) {
-    const double med = median_of(ratio);
-    for (size_t k = from; k <= n; ++k)
-      out.prefix[k - 1] += w.every_prefix * (std::pow(ratio[k - from] / med, power) - 1.0);
-  }
-  for (size_t m = 0; m < base.block.size(); ++m) {
-    if (base.block[m].empty() || complete_blocks(n, m) == 0) continue;
-    std::vector<double> r;
-    for (double b : block_energies(points, uint32_t(1) << m)) r.push_back(b / conjectured_optimum(size_t(1) << m));
-    const double med = median_of(r);
-    for (size_t t = 0; t < r.size() && t < out.block[m].size(); ++t) out.block[m][t] *= std::pow(r[t] / med, power);
-  }
   return out;
 }
 

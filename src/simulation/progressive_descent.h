@@ -35,13 +35,6 @@ struct SubsetWeights {
 };
 SubsetWeights subset_weights(size_t n, const PrefixWeights& w);
 
-// subset_weights(N, w) with each prefix's every_prefix share and each block's weight
-// multiplied by (ratio / median ratio of its kind)^power, the ratio being the subset's E / E*
-// in `points` and the kinds the prefixes and each block size: the next round of a descent
-// that presses on the worst subsets (multiplicative weights). The extra weights of the powers
-// of two and the full set stay as they are: those prefixes are far below the median ratio and
-// would otherwise lose their weight.
-SubsetWeights emphasise_worst(const Points& points, const PrefixWeights& w, double power);
 
 struct ProgressiveSettings {
   uint32_t max_iterations = 3000;

@@ -13,6 +13,7 @@
 #include "simulation/block_chord_sum.h"
 #include "simulation/progressive_build.h"
 #include "simulation/progressive_descent.h"
+#include "simulation/subset_emphasis.h"
 #include "util/conjectured_optimum.h"
 
 namespace sbn {
@@ -120,29 +121,44 @@ TEST(ProgressiveDescent, BlockObjectiveEqualsItsDefinitionAndFalls) {
   EXPECT_LT(end_worst, 0.7 * start_worst);
 }
 
-TEST(ProgressiveDescent, EmphasisingTheWorstRaisesTheirWeights) {
+TEST(SubsetEmphasis, SubsetsAboveTheirTargetGainWeightAndThoseBelowLoseIt) {
   Points p = random_points(128, 12);
   PrefixWeights pw;
   pw.block = 1.0;
   pw.power_of_two = 8;
-  SubsetWeights base = subset_weights(128, pw), w = emphasise_worst(p, pw, 8.0);
-  std::vector<double> e = block_energies(p, 16);
-  size_t worst = std::max_element(e.begin(), e.end()) - e.begin(), best = std::min_element(e.begin(), e.end()) - e.begin();
-  EXPECT_GT(w.block[4][worst], base.block[4][worst]);
-  EXPECT_LT(w.block[4][best], base.block[4][best]);
-  EXPECT_EQ(w.prefix[10], 0.0);  // unweighted prefixes stay unweighted
-  std::vector<double> pe = prefix_energies(p);
-  size_t kw = 16;
-  for (size_t k = 16; k <= 128; ++k)
-    if (pe[k - 1] / conjectured_optimum(k) > pe[kw - 1] / conjectured_optimum(kw)) kw = k;
-  EXPECT_GT(w.prefix[kw - 1], base.prefix[kw - 1]);
-  // The power of two keeps its extra weight (8 x 32), whatever its ratio: only its every-prefix
-  // share (1) is scaled.
-  std::vector<double> r;
-  for (size_t k = 16; k <= 128; ++k) r.push_back(pe[k - 1] / conjectured_optimum(k));
-  std::nth_element(r.begin(), r.begin() + long(r.size() / 2), r.end());
-  const double med = r[r.size() / 2];
-  EXPECT_NEAR(w.prefix[63], 8.0 * 32 + std::pow(pe[63] / conjectured_optimum(64) / med, 8.0), 1e-9);
+  pw.full_set = 2;
+  EmphasisTargets targets;
+  SubsetEmphasis e(128, pw, targets, 4.0);
+  SubsetWeights base = subset_weights(128, pw);
+  SubsetWeights same = e.weights();  // before any round: the plain weights
+  EXPECT_EQ(same.prefix, base.prefix);
+  EXPECT_EQ(same.block, base.block);
+  e.update(p);
+  SubsetWeights w = e.weights();
+  // Random points are far above every target: every weight grows, by (ratio / target)^4.
+  std::vector<double> pe = prefix_energies(p), b16 = block_energies(p, 16);
+  const double r20 = pe[19] / conjectured_optimum(20);
+  EXPECT_NEAR(w.prefix[19], base.prefix[19] * std::min(std::pow(r20 / targets.prefix, 4.0), SubsetEmphasis::kMaxFactor),
+              1e-9 * w.prefix[19]);
+  const double rb = b16[3] / conjectured_optimum(16);
+  EXPECT_NEAR(w.block[4][3], base.block[4][3] * std::min(std::pow(rb / targets.block, 4.0), SubsetEmphasis::kMaxFactor),
+              1e-9 * w.block[4][3]);
+  // The power of two k = 64: its every-prefix share and its extra (8 x 32) scale apart.
+  const double r64 = pe[63] / conjectured_optimum(64);
+  const double f_prefix = std::min(std::pow(r64 / targets.prefix, 4.0), SubsetEmphasis::kMaxFactor);
+  const double f_power =
+      std::min(std::pow(r64 / (targets.power * EmphasisTargets::kStandaloneRatio), 4.0), SubsetEmphasis::kMaxFactor);
+  EXPECT_NEAR(w.prefix[63], 1.0 * f_prefix + 8.0 * 32 * f_power, 1e-9 * w.prefix[63]);
+  EXPECT_EQ(w.prefix[10], 0.0);  // below min_prefix: unweighted, whatever its ratio
+  // A set below its targets loses weight: the first 16 of a descended set vs a loose target.
+  EmphasisTargets loose;
+  loose.prefix = 100, loose.block = 100, loose.power = 100, loose.full = 100;
+  SubsetEmphasis down(128, pw, loose, 4.0);
+  down.update(p);
+  SubsetWeights d = down.weights();
+  EXPECT_LT(d.prefix[19], base.prefix[19]);
+  EXPECT_LT(d.block[4][3], base.block[4][3]);
+  EXPECT_GE(d.prefix[19], base.prefix[19] * SubsetEmphasis::kMinFactor);
 }
 
 TEST(GreedyInsertion, EachPointRaisesTheSummedChordAtLeastAsMuchAsThePoolsBest) {
