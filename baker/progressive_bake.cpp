@@ -72,7 +72,10 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
 ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
                                  const std::map<uint32_t, double>& standalone) {
   auto t0 = std::chrono::steady_clock::now();
-  ProgressiveBuild b = build_progressive(n, options);
+  ProgressiveOptions o = options;
+  // The power-of-two and full-set targets are relative to the standalone tables of those sizes.
+  for (const auto& [k, e] : standalone) o.targets.standalone[k] = e / conjectured_optimum(k);
+  ProgressiveBuild b = build_progressive(n, o);
   ProgressiveBake out;
   for (const auto& p : b.points) out.points.push_back(glm::dvec3(glm::vec3(p)));  // as stored
   out.energy = energy(out.points);

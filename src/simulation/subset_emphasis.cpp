@@ -32,10 +32,11 @@ void SubsetEmphasis::update(const Points& points) {
     const double r = e[k - 1] / conjectured_optimum(k);
     prefix_factor_[k - 1] = scaled(prefix_factor_[k - 1], r, targets_.prefix, power_);
     if ((k & (k - 1)) == 0 && k < n_)
-      power_factor_[k - 1] = scaled(power_factor_[k - 1], r, targets_.power * targets_.standalone_ratio(k), power_);
+      power_factor_[k - 1] = scaled(power_factor_[k - 1], r, targets_.power * targets_.standalone_ratio(k),
+                                    power_ * targets_.limit_power_scale);
   }
   full_factor_ = scaled(full_factor_, e[n_ - 1] / conjectured_optimum(n_), targets_.full * targets_.standalone_ratio(n_),
-                        power_);
+                        power_ * targets_.limit_power_scale);
   for (size_t m = 0; m < block_factor_.size(); ++m) {
     if (block_factor_[m].empty()) continue;
     std::vector<double> b = block_energies(points, uint32_t(1) << m);

@@ -17,6 +17,9 @@ struct EmphasisTargets {
   double block = 1.18;   // every aligned block
   double power = 1.045;  // power-of-two prefixes k < N, times the standalone table's ratio
   double full = 1.004;   // the full set, times the standalone table's ratio
+  // The powers of two and the full set are limits to meet rather than figures to balance:
+  // their exponent is this many times the others', so a miss gains weight fast.
+  double limit_power_scale = 4;
   // Ratio to the optimum of the standalone table of each size (sbn_NNNN); sizes not given
   // take kStandaloneRatio, what the baked tables reach (1.0058 to 1.0065 for N = 32..4096).
   std::map<uint32_t, double> standalone;

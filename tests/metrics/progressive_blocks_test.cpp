@@ -147,7 +147,8 @@ TEST(SubsetEmphasis, SubsetsAboveTheirTargetGainWeightAndThoseBelowLoseIt) {
   const double r64 = pe[63] / conjectured_optimum(64);
   const double f_prefix = std::min(std::pow(r64 / targets.prefix, 4.0), SubsetEmphasis::kMaxFactor);
   const double f_power =
-      std::min(std::pow(r64 / (targets.power * EmphasisTargets::kStandaloneRatio), 4.0), SubsetEmphasis::kMaxFactor);
+      std::min(std::pow(r64 / (targets.power * EmphasisTargets::kStandaloneRatio), 4.0 * targets.limit_power_scale),
+               SubsetEmphasis::kMaxFactor);
   EXPECT_NEAR(w.prefix[63], 1.0 * f_prefix + 8.0 * 32 * f_power, 1e-9 * w.prefix[63]);
   EXPECT_EQ(w.prefix[10], 0.0);  // below min_prefix: unweighted, whatever its ratio
   // A set below its targets loses weight: the first 16 of a descended set vs a loose target.

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# The progressive build's trade-off front at N = 1024 (and 512 for the quick rows): each row one
+# sbn-progressive-methods run, seed 1, against the standalone tables in tables/manifest.json.
+# Columns: the tool's CSV row, then each prefix band's median and worst and each block size's
+# median and worst (from the tool's stderr). Writes docs/progressive/front.csv.
+# Usage: bash bench/progressive_front.sh [BUILD_DIR]   (about 25 minutes on 2 quiet cores)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-$root/build}
+tool=$build/bench/sbn-progressive-methods
+[ -x "$tool" ] || { echo "progressive_front: $tool is missing; build first" >&2; exit 2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+python3 - "$root/tables/manifest.json" > "$tmp/standalone.txt" <<'PY'
+import json, sys
+for t in json.load(open(sys.argv[1]))["tables"]:
+    if not t.get("progressive"): print(t["n"], t["energy"])
+PY
+out=$root/docs/progressive/front.csv
+echo "label,n,seconds,worst,worst_k,median,worst_pow2_to_standalone,pow2_k,full_to_standalone,bands,blocks,arguments" > "$out"
+run() {  # label n arguments...
+  local label=$1 n=$2; shift 2
+  "$tool" --n "$n" --standalone "$tmp/standalone.txt" --label "$label" "$@" 2> "$tmp/log" > "$tmp/row"
+  local bands blocks
+  bands=$(grep -o 'band \[[0-9,]*\]: median [0-9.]* worst [0-9.]*' "$tmp/log" | sed 's/band //; s/: median /:/; s/ worst /\//' | tr '\n' ' ')
+  blocks=$(grep -o 'blocks K=[0-9]* x[0-9]*: median [0-9.]* worst [0-9.]*' "$tmp/log" | sed 's/blocks K=//; s/ x[0-9]*: median /:/; s/ worst /\//' | tr '\n' ' ')
+  echo "$(cat "$tmp/row"),${bands% },${blocks% },$*" >> "$out"
+}
+g="--insertion greedy --iterations 300"
+run greedy-sequence 1024 --greedy-sequence --pool 200000
+run previous-bake 1024 --reorder 1 --power-of-two 8 --full-set 2 --iterations 500
+run greedy-prefixes-only 512 --insertion greedy --power-of-two 0 --full-set 0.25 --iterations 500
+run greedy+blocks 512 --insertion greedy --reorder 1 --power-of-two 0 --full-set 0.25 --block 0.25 --iterations 500
+run greedy+reorder+blocks 1024 --insertion greedy --reorder 1 --power-of-two 8 --full-set 2 --block 1 --iterations 500
+run mw-balanced 1024 $g --power-of-two 1 --full-set 1 --block 0.25 --emphasis 5,16 --targets 1140,1200,1050,1005
+run mw-full4 1024 $g --power-of-two 1 --full-set 4 --block 0.25 --emphasis 5,16 --targets 1140,1200,1050,1005
+run mw-full4-power2 1024 $g --power-of-two 2 --full-set 4 --block 0.5 --emphasis 5,16 --targets 1140,1200,1040,1003
+echo "wrote $out"
