@@ -1,5 +1,7 @@
 // sbn-table: checks baked tables and prints their points. Links no Vulkan.
 #include <cstdio>
+#include <filesystem>
+#include <stdexcept>
 #include <string>
 
 #include "cli/args.h"
@@ -7,6 +9,7 @@
 #include "tables/table_export.h"
 #include "tables/table_loader.h"
 #include "util/atomic_file.h"
+#include "util/directory_lock.h"
 #include "util/hex.h"
 
 namespace {
@@ -14,18 +17,23 @@ namespace {
 const char* kHelp =
     "usage: sbn-table verify FILE...\n"
     "       sbn-table dump FILE\n"
-    "       sbn-table export --format csv|json|npy FILE --out OUT\n"
+    "       sbn-table export --format csv|json|npy FILE --out OUT|-\n"
+    "       sbn-table regenerate DIR\n"
     "\n"
     "verify  checks each FILE: a .bin table (magic, version, endianness, sizes, checksums,\n"
-    "        unit vectors) or a manifest.json (every listed .bin and .h exists, has the\n"
-    "        listed SHA-256, the .bin loads, and the header's N, CHECKSUM and points match\n"
-    "        it). Prints 'FILE: ok ...' per good file and 'sbn-table: FILE: problem' per\n"
-    "        problem; exit code 0 if all are good, 2 otherwise.\n"
+    "        unit vectors) or a manifest.json (every listed file (.bin, .h, .hlsl, .wgsl)\n"
+    "        exists, has the listed SHA-256, the .bin loads, and each derived file's N,\n"
+    "        checksum and points match it). Prints 'FILE: ok ...' per good file and\n"
+    "        'sbn-table: FILE: problem' per problem; exit code 0 if all are good, 2 otherwise.\n"
     "dump    prints one 'x y z' line per point of a .bin (9 significant digits).\n"
-    "export  writes the points of a .bin to OUT (temporary file, then rename):\n"
+    "export  writes the points of a .bin to OUT (temporary file, then rename; '-' is stdout):\n"
     "        csv   'x,y,z' header line, one point per line (9 significant digits)\n"
-    "        json  {\"n\", \"qs\", \"encoding\", \"checksum\", \"points\": [[x, y, z], ...]}\n"
+    "        json  {\"n\", \"qs\", \"encoding\", \"checksum\", \"progressive\", \"points\": [[x, y, z], ...]}\n"
     "        npy   NumPy .npy, float32, shape (N, 3): numpy.load(OUT)\n"
+    "regenerate  rewrites every derived file of the table set in DIR (headers, HLSL, WGSL,\n"
+    "        sbn_tables.h, manifest.json) from its .bin files and the manifest's settings,\n"
+    "        without re-running the simulation; the .bin files must verify and are kept\n"
+    "        byte for byte. One transaction, as a bake writes. Same DIR, same bytes.\n"
     "\n"
     "Exit codes: 0 ok, 2 bad usage or bad input.\n";
 
@@ -72,7 +80,32 @@ int export_file(const sbn::Args& args, const std::string& path) {
   }
   sbn::TableLoad load = sbn::load_table(path);
   if (!load.ok()) throw sbn::UsageError(path + ": " + load.message);
-  sbn::write_file_atomically(args.get("out", ""), sbn::export_table(load.table, format));
+  const std::string out = args.get("out", ""), bytes = sbn::export_table(load.table, format);
+  if (out == "-") {  // stdout: written in full or reported, never a file named "-"
+    if (std::fwrite(bytes.data(), 1, bytes.size(), stdout) != bytes.size() || std::fflush(stdout) != 0)
+      throw std::runtime_error("writing to stdout failed");
+    return 0;
+  }
+  if (out.empty()) throw sbn::UsageError("--out: empty file name (use - for stdout)");
+  sbn::write_file_atomically(out, bytes);
+  return 0;
+}
+
+// The derived files of DIR's table set, written anew from its .bin files.
+int regenerate(const std::string& dir) {
+  if (!std::filesystem::is_regular_file(std::filesystem::path(dir) / sbn::kManifestName))
+    throw sbn::UsageError(dir + ": no " + std::string(sbn::kManifestName) + " here");
+  sbn::DirectoryLock lock(dir);  // no bake may write DIR between the read and the write
+  sbn::ManifestTableSet set;
+  try {
+    set = sbn::table_set_from_bins(dir);
+  } catch (const std::runtime_error& e) {
+    throw sbn::UsageError(dir + ": " + e.what() + " (nothing was changed)");
+  }
+  sbn::write_table_set(dir, set.tables, set.options);
+  std::vector<std::string> problems = sbn::verify_manifest((std::filesystem::path(dir) / sbn::kManifestName).string());
+  if (!problems.empty()) throw std::runtime_error(dir + ": the regenerated set does not verify: " + problems[0]);
+  std::printf("%s: regenerated the derived files of %zu tables\n", dir.c_str(), set.tables.size());
   return 0;
 }
 
@@ -83,7 +116,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   const std::vector<std::string>& pos = args.positional();
-  if (pos.empty()) throw sbn::UsageError("missing command: verify, dump or export (see --help)");
+  if (pos.empty()) throw sbn::UsageError("missing command: verify, dump, export or regenerate (see --help)");
   const std::string& command = pos[0];
   if (command != "export" && (args.has("format") || args.has("out")))
     throw sbn::UsageError("--format and --out belong to export");
@@ -101,7 +134,11 @@ int run(int argc, char** argv) {
     if (pos.size() != 2) throw sbn::UsageError("export takes exactly one FILE");
     return export_file(args, pos[1]);
   }
-  throw sbn::UsageError("unknown command '" + command + "' (expected verify, dump or export)");
+  if (command == "regenerate") {
+    if (pos.size() != 2) throw sbn::UsageError("regenerate takes exactly one DIR");
+    return regenerate(pos[1]);
+  }
+  throw sbn::UsageError("unknown command '" + command + "' (expected verify, dump, export or regenerate)");
 }
 
 }  // namespace

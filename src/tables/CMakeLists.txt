@@ -15,6 +15,18 @@ add_library(sbn_table_loader table_loader.cpp table_loader_c.cpp)
 add_library(sbn::table_loader ALIAS sbn_table_loader)
 set_target_properties(sbn_table_loader PROPERTIES EXPORT_NAME table_loader POSITION_INDEPENDENT_CODE ON)
 target_compile_features(sbn_table_loader PUBLIC cxx_std_17)
+# Shared: the SONAME carries major.minor (0.x: a new minor may change the ABI), matching the
+# package's SameMinorVersion rule: libsbn_table_loader.so.0.1.
+set_target_properties(sbn_table_loader PROPERTIES VERSION ${PROJECT_VERSION}
+                                                  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# The loader is C++ inside. A program that links it with the C linker (a project with
+# LANGUAGES C only, where CMake cannot use the C++ one) gets the C++ runtime this library was
+# built against; the static library does not carry it, the shared one does.
+if(NOT BUILD_SHARED_LIBS)
+  set(SBN_CXX_RUNTIME ${CMAKE_CXX_IMPLICIT_LINK_LIBRARIES})
+  list(FILTER SBN_CXX_RUNTIME INCLUDE REGEX "^(stdc\\+\\+|c\\+\\+|c\\+\\+abi|m)$")
+  target_link_libraries(sbn_table_loader INTERFACE "$<$<LINK_LANGUAGE:C>:${SBN_CXX_RUNTIME}>")
+endif()
 target_include_directories(sbn_table_loader PUBLIC $<BUILD_INTERFACE:${SBN_PUBLIC_INCLUDE}>
                                                    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 

@@ -16,6 +16,7 @@
 
 #include "tables/sha256.h"
 #include "tables/table_bin.h"
+#include "tables/table_files.h"
 #include "tables/table_header.h"
 #include "util/conjectured_optimum.h"
 #include "util/directory_lock.h"
@@ -52,32 +53,37 @@ std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> t
   for (const TableSetEntry& b : tables) {
     const Table& t = b.table;
     const std::string name = table_name(t), command = b.command.empty() ? options.command : b.command;
+    const std::string kind = b.kind.empty() ? options.kind : b.kind;
     if (files.count(name + ".bin")) throw std::invalid_argument("two tables are named '" + name + "'");
-    std::string bin = encode_table_bin(t),
-                header = format_table_header(t, {tool, b.kind.empty() ? options.kind : b.kind, command});
     if (!b.tuning.is_object()) throw std::invalid_argument("table " + name + ": tuning must be a JSON object");
+    json listed = json::array();
+    for (const TableFileForm& form : table_file_forms()) {
+      std::string bytes = form.format(t, {tool, kind, command});
+      const std::string file = name + form.extension;
+      listed.push_back({{"file", file}, {"kind", form.kind}, {"sha256", sha256_hex(bytes)}});
+      files[file] = std::move(bytes);
+    }
     entries.push_back({{"name", name},
                        {"n", t.n},
                        {"law", t.law},
+                       {"kind", kind},
                        {"encoding", encoding_name(t.encoding)},
                        {"qs", t.qs},
                        {"energy", t.energy},
                        {"energy_ratio_to_optimum", t.energy / conjectured_optimum(t.n)},
                        {"checksum", hex(table_checksum(t), 16)},
-                       {"bin", file_ref(name + ".bin", bin)},
-                       {"header", file_ref(name + ".h", header)},
+                       {"files", listed},
                        {"command", command},
                        {"tool_version", options.tool_version},
                        {"tuning", b.tuning}});
-    if (t.progressive) entries.back()["progressive"] = true;  // absent for plain tables: their bytes stay as they were
-    files[name + ".bin"] = std::move(bin);
-    files[name + ".h"] = std::move(header);
+    if (t.progressive) entries.back()["progressive"] = true;  // absent for plain tables
     if (!t.progressive) plain.push_back(t);  // the index lists one table per N; include a progressive header by name
   }
   std::string index = format_index_header(plain, {tool, options.kind, options.command});
   json manifest = {{"format", "sbn-table-manifest"},
                    {"format_version", 1},
                    {"command", options.command},
+                   {"kind", options.kind},
                    {"tool_version", options.tool_version},
                    {"index_header", file_ref(kIndexHeaderName, index)},
                    {"tables", entries}};
@@ -97,11 +103,6 @@ void write_table_set(const std::string& dir, std::vector<TableSetEntry> tables, 
 }
 
 namespace {
-
-// Largest file verify reads: a .bin of kTableMaxN float32 points, and for the text files
-// (a header of 2^20 points is ~48 MB) 64 MiB. Anything bigger is refused unread.
-constexpr size_t kMaxBinBytes = kTableHeaderBytes + size_t(kTableMaxN) * 12;
-constexpr size_t kMaxTextBytes = size_t(64) << 20;
 
 // Reads name inside the open directory dirfd: a regular file (a FIFO, device or directory
 // is refused without blocking) of at most cap bytes. Throws std::runtime_error saying why.
@@ -219,6 +220,7 @@ Manifest parse_manifest(const std::string& bytes) {
       throw std::runtime_error("unsupported format_version " + version.dump() + " (this reader reads 1)");
     m.command = text(j, "command", "manifest");
     m.tool_version = text(j, "tool_version", "manifest");
+    if (j.contains("kind")) m.kind = text(j, "kind", "manifest");
     m.index_header = plain_file_name(member(j, "index_header", "manifest"), "index_header");
     m.index_sha256 = text(j.at("index_header"), "sha256", "index_header");
     const json& tables = member(j, "tables", "manifest");
@@ -235,10 +237,22 @@ Manifest parse_manifest(const std::string& bytes) {
       if (t.qs < 0 || t.energy < 0) throw std::runtime_error(w + ": qs and energy must not be negative");
       t.energy_ratio = number(e, "energy_ratio_to_optimum", w);
       t.checksum = parse_hex64(text(e, "checksum", w), w);
-      t.bin = plain_file_name(member(e, "bin", w), w);
-      t.bin_sha256 = text(e.at("bin"), "sha256", w);
-      t.header = plain_file_name(member(e, "header", w), w);
-      t.header_sha256 = text(e.at("header"), "sha256", w);
+      if (e.contains("files")) {
+        const json& files = e["files"];
+        if (!files.is_array()) throw std::runtime_error(w + ": 'files' must be an array");
+        for (const json& f : files)
+          t.files.push_back({plain_file_name(f, w), text(f, "kind", w + " file"), text(f, "sha256", w + " file")});
+      } else {  // before the list: exactly a "bin" and a "header" field
+        for (const char* kind : {"bin", "header"})
+          t.files.push_back({plain_file_name(member(e, kind, w), w), kind, text(e.at(kind), "sha256", w)});
+      }
+      std::set<std::string> kinds;
+      for (const ManifestFile& f : t.files)
+        if (!kinds.insert(f.kind).second) throw std::runtime_error(w + ": two files of kind '" + f.kind + "'");
+      const ManifestFile* bin = t.file("bin");
+      if (!bin) throw std::runtime_error(w + ": no file of kind 'bin'");
+      t.bin = bin->file;
+      if (e.contains("kind")) t.kind = text(e, "kind", w);
       t.command = text(e, "command", w);
       t.tool_version = text(e, "tool_version", w);
       t.tuning = member(e, "tuning", w);
@@ -278,111 +292,55 @@ Manifest read_manifest(const std::string& path) {
 
 namespace {
 
-std::string upper(std::string s) {
-  for (char& c : s)
-    if (c >= 'a' && c <= 'z') c = char(c - 'a' + 'A');
-  return s;
-}
-
-// The value of the first "#define MACRO value" line; false if there is none.
-bool define_value(const std::string& header, const std::string& macro, std::string* value) {
-  const std::string key = "\n#define " + macro + " ";
-  size_t at = header.find(key);
-  if (at == std::string::npos) return false;
-  size_t begin = at + key.size(), end = header.find('\n', begin);
-  *value = header.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
-  return true;
-}
-
-// The header's own macros against the .bin and the manifest: _QS, _ENERGY, _CHECKSUM_HI
-// and _LO, the include guard and the GLSL access macros (the points are checked elsewhere).
-void verify_header_macros(const std::string& header, const ManifestEntry& e, const LoadedTable& t,
-                          std::vector<std::string>& out) {
-  const std::string M = upper(e.name);
-  auto bad = [&](const std::string& what) { out.push_back(e.header + ": " + what); };
-  if (header.find("#ifndef " + M + "_H\n#define " + M + "_H\n") == std::string::npos)
-    bad("include guard " + M + "_H is missing");
-  std::string v;
-  auto check_double = [&](const std::string& macro, double want) {
-    double got = 0;
-    if (!define_value(header, macro, &v)) return bad("has no #define " + macro);
-    auto r = std::from_chars(v.data(), v.data() + v.size(), got);
-    if (r.ec != std::errc() || r.ptr != v.data() + v.size()) return bad("bad " + macro + " '" + v + "'");
-    if (got != want) bad(macro + " is " + v + ", expected " + double_literal(want));
-  };
-  check_double(M + "_QS", t.qs);
-  check_double(M + "_ENERGY", e.energy);
-  uint64_t halves = 0;
-  for (const char* half : {"_CHECKSUM_HI", "_CHECKSUM_LO"}) {
-    uint32_t h = 0;
-    bool ok = define_value(header, M + half, &v) && v.size() == 11 && v.rfind("0x", 0) == 0 && v.back() == 'u' &&
-              std::from_chars(v.data() + 2, v.data() + 10, h, 16).ptr == v.data() + 10;
-    if (!ok) return bad("bad or missing " + M + half);
-    halves = halves << 32 | h;
-  }
-  if (halves != t.checksum) bad(M + "_CHECKSUM_HI/_LO give " + hex(halves, 16) + ", .bin has " + hex(t.checksum, 16));
-  // GLSL: both paths, the const array (IN_BUFFER 0) and the storage buffer (IN_BUFFER 1),
-  // each with its POINT(i); the buffer path also declares BUFFER.
-  for (const char* path : {"0", "1"})
-    if (header.find("\n#define " + M + "_IN_BUFFER " + path + "\n") == std::string::npos)
-      bad(std::string("has no #define ") + M + "_IN_BUFFER " + path + " (GLSL)");
-  size_t points = 0;
-  for (size_t at = header.find("\n#define " + M + "_POINT(i) "); at != std::string::npos;
-       at = header.find("\n#define " + M + "_POINT(i) ", at + 1))
-    ++points;
-  if (points != 2) bad("has " + std::to_string(points) + " #define " + M + "_POINT(i), expected 2 (GLSL)");
-  if (!define_value(header, M + "_BUFFER", &v)) bad("has no #define " + M + "_BUFFER (GLSL)");
-  const bool says_progressive = define_value(header, M + "_PROGRESSIVE", &v) && v == "1";
-  if (says_progressive != e.progressive)
-    bad(e.progressive ? "has no #define " + M + "_PROGRESSIVE 1" : "says PROGRESSIVE, manifest says it is not");
-}
-
-// Problems with one listed table, each line prefixed with the file it concerns.
+// Problems with one listed table, each line prefixed with the file it concerns. The .bin
+// first (SHA-256, loader, the manifest's claims), then every other listed file: SHA-256,
+// then its form's check against the loaded .bin.
 void verify_entry(int dirfd, const ManifestEntry& e, std::vector<std::string>& out) {
-  std::string bin, header;
+  const ManifestFile& bin_ref = *e.file("bin");  // read_manifest guarantees one
+  std::string bin;
   try {
-    bin = read_listed_file(dirfd, e.bin, kMaxBinBytes);
+    bin = read_listed_file(dirfd, bin_ref.file, kMaxBinBytes);
   } catch (const std::exception& ex) {
-    out.push_back(e.bin + ": " + ex.what());
+    out.push_back(bin_ref.file + ": " + ex.what());
     return;
   }
-  if (std::string got = sha256_hex(bin); got != e.bin_sha256)
-    out.push_back(e.bin + ": sha256 mismatch: manifest says " + e.bin_sha256 + ", file has " + got);
+  if (std::string got = sha256_hex(bin); got != bin_ref.sha256)
+    out.push_back(bin_ref.file + ": sha256 mismatch: manifest says " + bin_ref.sha256 + ", file has " + got);
   TableLoad load = parse_table(bin.data(), bin.size());
   if (!load.ok()) {
-    out.push_back(e.bin + ": " + load.message);
+    out.push_back(bin_ref.file + ": " + load.message);
     return;
   }
   const LoadedTable& t = load.table;
-  if (t.n != e.n) out.push_back(e.bin + ": N is " + std::to_string(t.n) + ", manifest says " + std::to_string(e.n));
-  if (t.qs != e.qs)
-    out.push_back(e.bin + ": qs is " + double_literal(t.qs) + ", manifest says " + double_literal(e.qs));
-  if (encoding_name(t.encoding) != e.encoding) out.push_back(e.bin + ": encoding differs from the manifest's");
+  auto bad_bin = [&](const std::string& what) { out.push_back(bin_ref.file + ": " + what); };
+  if (t.n != e.n) bad_bin("N is " + std::to_string(t.n) + ", manifest says " + std::to_string(e.n));
+  if (t.qs != e.qs) bad_bin("qs is " + double_literal(t.qs) + ", manifest says " + double_literal(e.qs));
+  if (encoding_name(t.encoding) != e.encoding) bad_bin("encoding differs from the manifest's");
   if (bool(t.flags & kTableFlagProgressive) != e.progressive)
-    out.push_back(e.bin + (e.progressive ? ": not flagged progressive, manifest says it is"
-                                         : ": flagged progressive, manifest says it is not"));
-  if (t.checksum != e.checksum)
-    out.push_back(e.bin + ": checksum " + hex(t.checksum, 16) + ", manifest says " + hex(e.checksum, 16));
-  try {
-    header = read_listed_file(dirfd, e.header, kMaxTextBytes);
-  } catch (const std::exception& ex) {
-    out.push_back(e.header + ": " + ex.what());
-    return;
+    bad_bin(e.progressive ? "not flagged progressive, manifest says it is"
+                          : "flagged progressive, manifest says it is not");
+  if (t.checksum != e.checksum) bad_bin("checksum " + hex(t.checksum, 16) + ", manifest says " + hex(e.checksum, 16));
+  const TableFileClaims claims{e.name, e.energy, e.progressive};
+  for (const ManifestFile& f : e.files) {
+    if (f.kind == "bin") continue;
+    const TableFileForm* form = find_table_file_form(f.kind);
+    if (!form) {
+      out.push_back(f.file + ": kind '" + f.kind + "' is unknown to this version, so its contents cannot be checked");
+      continue;
+    }
+    std::string bytes;
+    try {
+      bytes = read_listed_file(dirfd, f.file, form->max_bytes);
+    } catch (const std::exception& ex) {
+      out.push_back(f.file + ": " + ex.what());
+      continue;
+    }
+    if (std::string got = sha256_hex(bytes); got != f.sha256)
+      out.push_back(f.file + ": sha256 mismatch: manifest says " + f.sha256 + ", file has " + got);
+    std::vector<std::string> problems;
+    form->check(bytes, claims, t, problems);
+    for (const std::string& p : problems) out.push_back(f.file + ": " + p);
   }
-  if (std::string got = sha256_hex(header); got != e.header_sha256)
-    out.push_back(e.header + ": sha256 mismatch: manifest says " + e.header_sha256 + ", file has " + got);
-  try {
-    HeaderFacts h = parse_table_header(header, e.name);
-    if (h.n != t.n)
-      out.push_back(e.header + ": N define is " + std::to_string(h.n) + ", .bin has " + std::to_string(t.n));
-    if (h.checksum != t.checksum)
-      out.push_back(e.header + ": CHECKSUM define is " + hex(h.checksum, 16) + ", .bin has " + hex(t.checksum, 16));
-    if (h.xyz.size() != t.xyz.size() || std::memcmp(h.xyz.data(), t.xyz.data(), t.xyz.size() * sizeof(float)) != 0)
-      out.push_back(e.header + ": points differ from " + e.bin);
-  } catch (const std::exception& ex) {
-    out.push_back(e.header + ": " + ex.what());
-  }
-  verify_header_macros(header, e, t, out);
 }
 
 }  // namespace
@@ -423,6 +381,73 @@ std::vector<std::string> verify_manifest(const std::string& manifest_path) {
     out.push_back(m.index_header + ": " + e.what());
   }
   return out;
+}
+
+const ManifestFile* ManifestEntry::file(const std::string& kind) const {
+  for (const ManifestFile& f : files)
+    if (f.kind == kind) return &f;
+  return nullptr;
+}
+
+namespace {
+
+// What the points are, from the opening line of a header written before manifests had
+// "kind": "<name>.h: <N> [progressive ]<kind> points on the unit sphere (...".
+std::string kind_from_header(int dirfd, const ManifestEntry& e) {
+  const ManifestFile* h = e.file("header");
+  if (!h) throw std::runtime_error(e.name + ": the manifest names no kind and lists no header to read it from");
+  std::string text = read_listed_file(dirfd, h->file, kMaxTextBytes);
+  std::string line = text.substr(0, text.find('\n'));
+  const std::string head = e.name + ".h: " + std::to_string(e.n) + (e.progressive ? " progressive " : " ");
+  const std::string tail = " points on the unit sphere";
+  size_t at = line.find(head), end = line.find(tail);
+  if (line.size() < 3 || (line.compare(0, 3, "// ") != 0 && line.compare(0, 3, "/* ") != 0) || at != 3 ||
+      end == std::string::npos || end <= at + head.size())
+    throw std::runtime_error(h->file + ": cannot read the table kind from its first line");
+  return line.substr(at + head.size(), end - at - head.size());
+}
+
+}  // namespace
+
+ManifestTableSet table_set_from_bins(const std::string& dir) {
+  const std::string manifest_path = (std::filesystem::path(dir) / kManifestName).string();
+  Manifest m = read_manifest(manifest_path);
+  int dirfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dirfd < 0) throw std::runtime_error(dir + ": cannot open directory");
+  Fd guard{dirfd};
+  ManifestTableSet set;
+  for (const ManifestEntry& e : m.tables) {
+    const ManifestFile& ref = *e.file("bin");
+    std::string bin;
+    try {
+      bin = read_listed_file(dirfd, ref.file, kMaxBinBytes);
+    } catch (const std::exception& ex) {
+      throw std::runtime_error(ref.file + ": " + ex.what());
+    }
+    if (sha256_hex(bin) != ref.sha256) throw std::runtime_error(ref.file + ": sha256 differs from the manifest's");
+    TableLoad load = parse_table(bin.data(), bin.size());
+    if (!load.ok()) throw std::runtime_error(ref.file + ": " + load.message);
+    const LoadedTable& t = load.table;
+    if (t.n != e.n || t.qs != e.qs || t.checksum != e.checksum || encoding_name(t.encoding) != e.encoding ||
+        bool(t.flags & kTableFlagProgressive) != e.progressive)
+      throw std::runtime_error(ref.file + ": N, qs, encoding, checksum or progressive flag differ from the manifest's");
+    TableSetEntry b;
+    b.table = Table{e.n, e.qs, e.energy, e.law, t.encoding, t.xyz, e.name, e.progressive};
+    b.tuning = e.tuning;
+    b.command = e.command;
+    b.kind = e.kind.empty() ? kind_from_header(dirfd, e) : e.kind;
+    set.tables.push_back(std::move(b));
+  }
+  set.options.command = m.command;
+  set.options.tool_version = m.tool_version;
+  set.options.kind = m.kind;
+  if (set.options.kind.empty()) {  // before "kind": the plain tables' kind (the index lists those)
+    for (const TableSetEntry& b : set.tables)
+      if (!b.table.progressive) set.options.kind = b.kind;
+    if (set.options.kind.empty() && !set.tables.empty()) set.options.kind = set.tables.front().kind;
+  }
+  if (set.options.kind.empty()) throw std::runtime_error(manifest_path + ": no table to take the kind from");
+  return set;
 }
 
 bool table_set_is_current(const std::string& dir) {

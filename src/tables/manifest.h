@@ -1,6 +1,6 @@
 #pragma once
-// A baked table set: <name>.bin and <name>.h per table, sbn_tables.h, and manifest.json
-// describing them (format in docs/table-format.md).
+// A baked table set: per table the files of tables/table_files.h (<name>.bin, .h, .hlsl,
+// .wgsl), sbn_tables.h, and manifest.json describing them (format in docs/table-format.md).
 #include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -41,36 +41,60 @@ std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> t
 // over. Throws std::runtime_error naming the file and the cause; the old set is then intact.
 void write_table_set(const std::string& dir, std::vector<TableSetEntry> tables, const TableSetOptions& options);
 
+// One file of a table: {"file", "kind", "sha256"} in the entry's "files" list.
+struct ManifestFile {
+  std::string file, kind, sha256;
+};
+
 struct ManifestEntry {
   std::string name, law, encoding, command, tool_version;
+  std::string kind;  // what the points are ("spherical blue noise"); empty in manifests before "kind"
   uint32_t n = 0;
   double qs = 0, energy = 0, energy_ratio = 0;
-  uint64_t checksum = 0;     // FNV-1a 64 of the .bin payload
-  bool progressive = false;  // "progressive": true; absent means false
-  std::string bin, bin_sha256, header, header_sha256;
+  uint64_t checksum = 0;            // FNV-1a 64 of the .bin payload
+  bool progressive = false;         // "progressive": true; absent means false
+  std::vector<ManifestFile> files;  // in the order of table_file_forms(); the "bin" one is always there
+  std::string bin;                  // the "bin" file's name (the source of every other file)
   nlohmann::json tuning;
+  // The listed file of this kind, or nullptr.
+  const ManifestFile* file(const std::string& kind) const;
 };
 
 struct Manifest {
   std::string command, tool_version, index_header, index_sha256;
+  std::string kind;  // of the index header; empty in manifests before "kind"
   std::vector<ManifestEntry> tables;
 };
 
 // Throws std::runtime_error naming the file and the missing or malformed field. Strict:
 // wrong JSON types, fractions or out-of-range counts, non-finite numbers, repeated keys and
-// a format_version other than the integer 1 are errors.
+// a format_version other than the integer 1 are errors. Entries written before the "files"
+// list (a "bin" and a "header" field) are read as a list of those two.
 Manifest read_manifest(const std::string& path);
 
 // Checks a directory against its manifest: every listed file exists with the listed SHA-256;
-// each .bin passes the loader with the listed N, qs and checksum; each header's N and
-// CHECKSUM, CHECKSUM_HI/_LO, QS and ENERGY defines match, its include guard and GLSL access
-// macros are there, and its floats equal the .bin's bit for bit. Only regular files are
-// read, each up to a size cap (a FIFO or /dev/zero is refused, not read), all through one
-// open directory. Returns one line per problem ("sbn_0256.bin: ..."); empty means everything matches.
+// each .bin passes the loader with the listed N, qs and checksum; every other listed file
+// passes its form's check (table_files.h: for the header its N and CHECKSUM, CHECKSUM_HI/_LO,
+// QS and ENERGY defines, include guard and GLSL access macros; for every text form its
+// floats equal the .bin's bit for bit). A kind this build does not know is a problem. Only
+// regular files are read, each up to a size cap (a FIFO or /dev/zero is refused, not read),
+// all through one open directory. Returns one line per problem ("sbn_0256.bin: ..."); empty
+// means everything matches.
 std::vector<std::string> verify_manifest(const std::string& manifest_path);
 
 // The same checks for one table of dir's manifest (the index header aside).
 std::vector<std::string> verify_table_entry(const std::string& dir, const ManifestEntry& entry);
+
+// The table set a manifest describes, rebuilt from its .bin files and recorded settings
+// (N, qs, energy, law, name, progressive flag, tuning, command, kind), ready for
+// format_table_set / write_table_set: every derived file is then written anew without
+// re-running the simulation. The .bin files must pass verification (their listed SHA-256
+// and the loader); the derived files may be stale or missing. Throws std::runtime_error.
+struct ManifestTableSet {
+  std::vector<TableSetEntry> tables;
+  TableSetOptions options;
+};
+ManifestTableSet table_set_from_bins(const std::string& dir);
 
 // For re-run skipping: dir/manifest.json exists and verify_manifest finds nothing wrong.
 // (Whether the listed tables are the ones wanted is the caller's check, via read_manifest.)

@@ -26,9 +26,10 @@ std::string csv(const LoadedTable& t) {
 std::string json(const LoadedTable& t) {
   char qs[40];
   std::snprintf(qs, sizeof qs, "%.17g", t.qs);  // round-trips the stored double
-  std::string s = "{\n  \"n\": " + std::to_string(t.n) + ",\n  \"qs\": " + qs + ",\n  \"encoding\": \"" +
-                  (t.encoding == Encoding::Oct32 ? "oct32" : "float32") + "\",\n  \"checksum\": \"" +
-                  hex(t.checksum, 16) + "\",\n  \"points\": [\n";
+  std::string s =
+      "{\n  \"n\": " + std::to_string(t.n) + ",\n  \"qs\": " + qs + ",\n  \"encoding\": \"" +
+      (t.encoding == Encoding::Oct32 ? "oct32" : "float32") + "\",\n  \"checksum\": \"" + hex(t.checksum, 16) +
+      "\",\n  \"progressive\": " + (t.flags & kTableFlagProgressive ? "true" : "false") + ",\n  \"points\": [\n";
   for (size_t i = 0; i + 2 < t.xyz.size(); i += 3)
     s += "    [" + g9(t.xyz[i]) + ", " + g9(t.xyz[i + 1]) + ", " + g9(t.xyz[i + 2]) + "]" +
          (i + 3 < t.xyz.size() ? ",\n" : "\n");

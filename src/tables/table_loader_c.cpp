@@ -86,16 +86,17 @@ sbn_table_error sbn_table_parse(const void* data, size_t size, sbn_table** out, 
 
 void sbn_table_free(sbn_table* table) { delete table; }
 
-uint32_t sbn_table_n(const sbn_table* t) { return t->table.n; }
-double sbn_table_qs(const sbn_table* t) { return t->table.qs; }
-uint32_t sbn_table_flags(const sbn_table* t) { return t->table.flags; }
+// Every accessor takes NULL (a failed load leaves *out NULL) and answers 0 / NULL.
+uint32_t sbn_table_n(const sbn_table* t) { return t ? t->table.n : 0; }
+double sbn_table_qs(const sbn_table* t) { return t ? t->table.qs : 0.0; }
+uint32_t sbn_table_flags(const sbn_table* t) { return t ? t->table.flags : 0; }
 static_assert(SBN_TABLE_FLAG_PROGRESSIVE == sbn::kTableFlagProgressive, "the C flag bits are the loader's");
-uint32_t sbn_table_encoding(const sbn_table* t) { return static_cast<uint32_t>(t->table.encoding); }
-uint64_t sbn_table_checksum(const sbn_table* t) { return t->table.checksum; }
-const float* sbn_table_xyz(const sbn_table* t) { return t->table.xyz.data(); }
+uint32_t sbn_table_encoding(const sbn_table* t) { return t ? static_cast<uint32_t>(t->table.encoding) : 0; }
+uint64_t sbn_table_checksum(const sbn_table* t) { return t ? t->table.checksum : 0; }
+const float* sbn_table_xyz(const sbn_table* t) { return t ? t->table.xyz.data() : nullptr; }
 const void* sbn_table_payload(const sbn_table* t, size_t* size) {
-  if (size) *size = t->table.payload.size();
-  return t->table.payload.data();
+  if (size) *size = t ? t->table.payload.size() : 0;
+  return t ? t->table.payload.data() : nullptr;
 }
 
 const char* sbn_table_error_name(sbn_table_error e) {

@@ -56,6 +56,8 @@ sbn_table_error sbn_table_load(const char* path, sbn_table** out, char* message,
 sbn_table_error sbn_table_parse(const void* data, size_t size, sbn_table** out, char* message, size_t message_size);
 void sbn_table_free(sbn_table* table); /* NULL is fine */
 
+/* The accessors below take NULL too (a failed load leaves the table NULL): they then return
+ * 0, or NULL for the pointers (and *size = 0). */
 uint32_t sbn_table_n(const sbn_table* table);
 double sbn_table_qs(const sbn_table* table);
 uint32_t sbn_table_encoding(const sbn_table* table); /* SBN_TABLE_FLOAT32 or SBN_TABLE_OCT32 */

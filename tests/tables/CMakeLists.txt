@@ -1,9 +1,12 @@
 # Table tests: fast, gtest. The Vulkan test runs on lavapipe with validation (SBN_TEST_ENV).
+# naga (crates.io naga-cli, installed by .ci/setup.sh) compiles the WGSL forms.
+find_program(SBN_NAGA naga HINTS $ENV{HOME}/.cargo/bin REQUIRED)
 set(SBN_TABLES_TEST_DEFS
   SBN_GLSLANG="$<TARGET_FILE:Vulkan::glslangValidator>"
   SBN_CC="${CMAKE_C_COMPILER}"
   SBN_CXX="${CMAKE_CXX_COMPILER}"
   SBN_TABLE_EXE="$<TARGET_FILE:sbn-table>"
+  SBN_NAGA="${SBN_NAGA}"
   SBN_TABLES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../src/tables")
 
 add_executable(tables_tests bin_test.cpp header_test.cpp manifest_test.cpp oct32_test.cpp cli_test.cpp

@@ -63,11 +63,38 @@ TEST(Export, JsonReadsBackBitForBit) {
   char sum[24];
   std::snprintf(sum, sizeof sum, "0x%016llx", static_cast<unsigned long long>(e.table.checksum));
   EXPECT_EQ(j.at("checksum"), sum);
+  EXPECT_EQ(j.at("progressive"), false);
   ASSERT_EQ(j.at("points").size(), 100u);
   for (size_t i = 0; i < 100; ++i) {
     ASSERT_EQ(j["points"][i].size(), 3u);
     for (size_t k = 0; k < 3; ++k)
       ASSERT_EQ(bits(float(j["points"][i][k].get<double>())), bits(e.table.xyz[3 * i + k])) << i;
+  }
+}
+
+// The .bin's progressive flag survives the export (a reader of the JSON alone needs it).
+TEST(Export, JsonKeepsTheProgressiveFlag) {
+  auto dir = scratch_dir();
+  Table t = fibonacci_table(16);
+  t.progressive = true;
+  write_table_bin((dir / "p.bin").string(), t);
+  std::string out;
+  ASSERT_EQ(run_command(tool() + " export --format json " + (dir / "p.bin").string() + " --out -", &out), 0) << out;
+  EXPECT_EQ(nlohmann::json::parse(out).at("progressive"), true);
+}
+
+// --out - writes to stdout, the same bytes as a file gets, and leaves no file named "-".
+TEST(Export, DashWritesStdout) {
+  for (const char* format : {"csv", "json", "npy"}) {
+    Exported e = export_as(format, Encoding::Float32, 20);
+    std::string bin = (e.dir / "t.bin").string(), stdout_bytes = (e.dir / "stdout").string(), log;
+    ASSERT_EQ(run_command("cd " + e.dir.string() + " && " + tool() + " export --format " + format + " " + bin +
+                              " --out - > " + stdout_bytes,
+                          &log),
+              0)
+        << log;
+    EXPECT_EQ(read_text(stdout_bytes), e.bytes) << format;
+    EXPECT_FALSE(std::filesystem::exists(e.dir / "-"));
   }
 }
 

@@ -38,6 +38,24 @@ TEST(LoaderC, LoadsWhatTheCxxLoaderLoads) {
   }
 }
 
+// A failed load leaves the table NULL; every accessor must take that without a crash.
+TEST(LoaderC, AccessorsTakeNull) {
+  sbn_table* t = reinterpret_cast<sbn_table*>(&t);  // overwritten with NULL by the failed load
+  ASSERT_NE(sbn_table_load("/nonexistent.bin", &t, nullptr, 0), SBN_TABLE_OK);
+  ASSERT_EQ(t, nullptr);
+  EXPECT_EQ(sbn_table_n(t), 0u);
+  EXPECT_EQ(sbn_table_qs(t), 0.0);
+  EXPECT_EQ(sbn_table_encoding(t), 0u);
+  EXPECT_EQ(sbn_table_checksum(t), 0u);
+  EXPECT_EQ(sbn_table_flags(t), 0u);
+  EXPECT_EQ(sbn_table_xyz(t), nullptr);
+  size_t size = 123;
+  EXPECT_EQ(sbn_table_payload(t, &size), nullptr);
+  EXPECT_EQ(size, 0u);
+  EXPECT_EQ(sbn_table_payload(t, nullptr), nullptr);
+  sbn_table_free(t);
+}
+
 TEST(LoaderC, ErrorsCarryTheLoadersCodeAndMessage) {
   auto dir = scratch_dir();
   std::string bin = (dir / "t.bin").string();
