@@ -61,3 +61,9 @@ endif()
 # The progressive-table experiments (docs/progressive.md).
 add_executable(sbn-progressive-methods progressive_methods.cpp)
 target_link_libraries(sbn-progressive-methods PRIVATE sbn_args sbn_descent sbn_metrics sbn_sets sbn_util)
+
+# sbn-pipeline-cost: the driver's vkCreateComputePipelines time of the GLSL const-array
+# path against the storage-buffer path, per N (docs/library.md; not a test: ~1 min).
+add_executable(sbn-pipeline-cost pipeline_cost.cpp)
+target_link_libraries(sbn-pipeline-cost PRIVATE sbn_device sbn_table_writer sbn_args)
+target_compile_definitions(sbn-pipeline-cost PRIVATE SBN_GLSLANG="$<TARGET_FILE:Vulkan::glslangValidator>")

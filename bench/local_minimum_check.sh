@@ -14,7 +14,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 echo "n,energy,polished_energy,relative_drop,iterations,stop,seconds,pass" > "$tmp/out.csv"
 status=0
-for bin in $(python3 -c "import json,sys; [print(t['bin']['file']) for t in sorted(json.load(open('$manifest'))['tables'], key=lambda t: t['n']) if not t.get('progressive')]"); do
+for bin in $(python3 -c "import json,sys; [print(next(x['file'] for x in t['files'] if x['kind'] == 'bin')) for t in sorted(json.load(open('$manifest'))['tables'], key=lambda t: t['n']) if not t.get('progressive')]"); do
   "$build/src/sbn-table" dump "$dir/$bin" > "$tmp/p.txt"
   line=$("$build/src/sbn-descend" "$tmp/p.txt" --iterations 300 --stall 0 --check 2e-6 2>/dev/null) && pass=yes || { pass=no; status=1; }
   echo "$bin: $line pass=$pass"

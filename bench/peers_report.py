@@ -30,7 +30,8 @@ def run(*args):
 def sbn_table(n):
     # The committed table of N points, by the manifest (not by re-typing the naming rule).
     with open(os.path.join(root, "tables", "manifest.json")) as f:
-        bins = {t["n"]: t["bin"]["file"] for t in json.load(f)["tables"] if not t.get("progressive")}
+        bins = {t["n"]: next(x["file"] for x in t["files"] if x["kind"] == "bin")
+                for t in json.load(f)["tables"] if not t.get("progressive")}
     return os.path.join(root, "tables", bins[n])
 
 

@@ -27,7 +27,7 @@ interrupt() {  # signal: start a bake that must spend a while on N=768, kill it 
   now=$(cd "$dir/t" && sha256sum sbn_0024.bin sbn_0024.h sbn_0032.bin sbn_0032.h)
   [ "$now" = "$sha_before" ] || say "after SIG$sig: earlier tables changed"
   [ -e "$dir/t/sbn_0768.bin" ] && say "after SIG$sig: a half-baked N=768 was written"
-  ls "$dir/t" | grep -v -E '^(sbn_00(24|32)\.(bin|h)|sbn_tables\.h|manifest\.json)$' \
+  ls "$dir/t" | grep -v -E '^(sbn_00(24|32)\.(bin|h|hlsl|wgsl)|sbn_tables\.h|manifest\.json)$' \
     | sed 's/^/unexpected file: /' | grep . && say "after SIG$sig: stray files"
 }
 interrupt INT

@@ -199,9 +199,21 @@ void expect_glsl_compiles(const ScratchDir& dir, const std::string& prelude, con
   EXPECT_EQ(run_command(cmd, &out), 0) << cmd << "\n" << out;
 }
 
+// The default cut-off (kConstArrayMaxN = 32) puts both tables in buffers; a shader that
+// moves it to 64 gets the 64 as a const array.
 TEST(Header, CompilesAsGlslWithDefaultCutOff) {
-  auto dir = bake_small_set();  // 64: const array, 2000: storage buffer
+  auto dir = bake_small_set();
   expect_glsl_compiles(dir, "",
+                       "#if !SBN_0064_IN_BUFFER || SBN_CONST_ARRAY_MAX_N != 32\n#error \"default cut-off\"\n#endif\n"
+                       "layout(std430, binding = 1) SBN_0064_BUFFER;\nlayout(std430, binding = 2) SBN_2000_BUFFER;\n"
+                       "void main() { uint i = gl_GlobalInvocationID.x;\n"
+                       "  o[i] = SBN_0064_POINT(i).x + SBN_2000_POINT(i).y + float(SBN_0064_N) + SBN_0064_QS; }\n");
+}
+
+TEST(Header, CompilesAsGlslWithAMovedCutOff) {
+  auto dir = bake_small_set();  // 64: const array, 2000: storage buffer
+  expect_glsl_compiles(dir, "#define SBN_CONST_ARRAY_MAX_N 64\n",
+                       "#if SBN_0064_IN_BUFFER || !SBN_2000_IN_BUFFER\n#error \"moved cut-off\"\n#endif\n"
                        "layout(std430, binding = 1) SBN_2000_BUFFER;\n"
                        "void main() { uint i = gl_GlobalInvocationID.x;\n"
                        "  o[i] = SBN_0064_POINT(i).x + SBN_2000_POINT(i).y + float(SBN_0064_N) + SBN_0064_QS; }\n");
@@ -217,7 +229,7 @@ TEST(Header, CompilesAsGlslWithEveryTableInBuffers) {
 
 TEST(Header, CompilesAsOpenGlGlsl) {
   auto dir = bake_small_set();
-  expect_glsl_compiles(dir, "",
+  expect_glsl_compiles(dir, "#define SBN_CONST_ARRAY_MAX_N 64\n",
                        "layout(std430, binding = 1) SBN_2000_BUFFER;\n"
                        "void main() { o[0] = SBN_0064_POINT(gl_LocalInvocationID.x).x + SBN_2000_POINT(3).x; }\n",
                        "-G");
@@ -240,14 +252,15 @@ TEST(ShadingLanguages, HlslAndWgslFormsCompile) {
   progressive.progressive = true;
   write_table_set(dir.string(), {{fibonacci_table(2000)}, {fibonacci_table(64)}, {progressive}},
                   {kCommand, "sbn-bake test", "spherical blue noise"});
-  write_text(dir / "t.hlsl",
-             "#include \"sbn_0064.hlsl\"\n#include \"sbn_2000.hlsl\"\n#include \"sbn_progressive_0128.hlsl\"\n"
-             "#if SBN_0064_IN_BUFFER || !SBN_2000_IN_BUFFER\n#error \"cut-off\"\n#endif\n"
-             "[[vk::binding(0, 0)]] RWStructuredBuffer<float> o;\n"
-             "[[vk::binding(1, 0)]] SBN_2000_BUFFER;\n"
-             "[numthreads(8, 1, 1)] void main(uint3 id : SV_DispatchThreadID) {\n"
-             "  o[id.x] = SBN_0064_POINT(id.x).x + SBN_2000_POINT(id.x).y + SBN_PROGRESSIVE_0128_SAMPLE(id.x).z *\n"
-             "            SBN_PROGRESSIVE_0128_WEIGHT(100) + float(SBN_0064_CHECKSUM_LO) + SBN_0064_QS;\n}\n");
+  write_text(
+      dir / "t.hlsl",
+      "#define SBN_CONST_ARRAY_MAX_N 128\n#include \"sbn_0064.hlsl\"\n#include \"sbn_2000.hlsl\"\n#include \"sbn_progressive_0128.hlsl\"\n"
+      "#if SBN_0064_IN_BUFFER || !SBN_2000_IN_BUFFER\n#error \"cut-off\"\n#endif\n"
+      "[[vk::binding(0, 0)]] RWStructuredBuffer<float> o;\n"
+      "[[vk::binding(1, 0)]] SBN_2000_BUFFER;\n"
+      "[numthreads(8, 1, 1)] void main(uint3 id : SV_DispatchThreadID) {\n"
+      "  o[id.x] = SBN_0064_POINT(id.x).x + SBN_2000_POINT(id.x).y + SBN_PROGRESSIVE_0128_SAMPLE(id.x).z *\n"
+      "            SBN_PROGRESSIVE_0128_WEIGHT(100) + float(SBN_0064_CHECKSUM_LO) + SBN_0064_QS;\n}\n");
   std::string out, cmd = std::string(SBN_GLSLANG) + " -D -S comp -e main -V --target-env vulkan1.1 -I" + dir.string() +
                          " -o " + (dir / "h.spv").string() + " " + (dir / "t.hlsl").string();
   EXPECT_EQ(run_command(cmd, &out), 0) << cmd << "\n" << out;

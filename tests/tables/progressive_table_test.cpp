@@ -100,14 +100,14 @@ TEST(ProgressiveTable, CMacrosTakeTheCountAtRunTime) {
 
 TEST(ProgressiveTable, GlslMacrosCompileOnBothPaths) {
   auto dir = write_mixed_set();
-  for (const char* prelude : {"", "#define SBN_CONST_ARRAY_MAX_N 0\n"}) {
+  for (const char* prelude : {"#define SBN_CONST_ARRAY_MAX_N 64\n", "#define SBN_CONST_ARRAY_MAX_N 0\n"}) {
     std::string src =
         std::string("#version 450\n#extension GL_GOOGLE_include_directive : require\n") + prelude +
         "#include \"sbn_progressive_2000.h\"\n#include \"sbn_progressive_0064.h\"\nlayout(local_size_x = 8) in;\n"
         "layout(std430, binding = 0) writeonly buffer Out { float o[]; };\n"
         "layout(std430, binding = 1) readonly buffer Count { uint count; };\n"
         "layout(std430, binding = 2) SBN_PROGRESSIVE_2000_BUFFER;\n" +
-        (prelude[0] ? "layout(std430, binding = 3) SBN_PROGRESSIVE_0064_BUFFER;\n" : "") +
+        (std::strstr(prelude, "MAX_N 0\n") ? "layout(std430, binding = 3) SBN_PROGRESSIVE_0064_BUFFER;\n" : "") +
         "void main() {\n  vec3 s = vec3(0.0);\n"
         "  for (uint i = 0u; i < count; ++i) s += SBN_PROGRESSIVE_2000_SAMPLE(i) * SBN_PROGRESSIVE_2000_WEIGHT(count);\n"
         "  if (SBN_PROGRESSIVE_0064_COUNT_OK(count)) s += SBN_PROGRESSIVE_0064_SAMPLE(0u);\n"

@@ -20,7 +20,7 @@ constexpr uint32_t kN = 64;
 // Copies point i to out[3i..3i+2]; the table buffer (binding 1) exists only on the buffer path.
 std::string shader(bool buffer_path) {
   return std::string("#version 450\n#extension GL_GOOGLE_include_directive : require\n") +
-         (buffer_path ? "#define SBN_CONST_ARRAY_MAX_N 0\n" : "") +
+         (buffer_path ? "#define SBN_CONST_ARRAY_MAX_N 0\n" : "#define SBN_CONST_ARRAY_MAX_N 64\n") +
          "#include \"sbn_0064.h\"\n"
          "layout(local_size_x = 8) in;\n"
          "layout(std430, binding = 0) writeonly buffer Out { float o[]; };\n" +
@@ -35,7 +35,7 @@ std::string shader(bool buffer_path) {
 
 // The same in HLSL: the table buffer (ByteAddressBuffer) at binding 1 on the buffer path.
 std::string hlsl_shader(bool buffer_path) {
-  return std::string(buffer_path ? "#define SBN_CONST_ARRAY_MAX_N 0\n" : "") +
+  return std::string(buffer_path ? "#define SBN_CONST_ARRAY_MAX_N 0\n" : "#define SBN_CONST_ARRAY_MAX_N 64\n") +
          "#include \"sbn_0064.hlsl\"\n"
          "[[vk::binding(0, 0)]] RWStructuredBuffer<float> o;\n" +
          (buffer_path ? "[[vk::binding(1, 0)]] SBN_0064_BUFFER;\n" : "") +
