@@ -22,6 +22,20 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
+# naga (wgpu's shader compiler, crates.io naga-cli) compiles the baked WGSL tables in the
+# tests. Debian packages no WGSL compiler; cargo builds it from crates.io when it is missing
+# (a few minutes on 2 cores, once). Debian 12's own cargo is too old for naga-cli 30: a
+# rustup toolchain (as on the CI machines) is used when there is one.
+export PATH="$PATH:$HOME/.cargo/bin"
+if ! command -v naga >/dev/null; then
+  if ! command -v cargo >/dev/null; then
+    sudo=""; [ "$(id -u)" -ne 0 ] && sudo=sudo
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends cargo
+  fi
+  echo "setup: installing naga-cli with cargo"
+  cargo install --locked naga-cli --version 30.0.1
+fi
+
 # lavapipe needs a runtime dir only to silence its warning; headless machines often lack one.
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release

@@ -2,6 +2,7 @@
 #   -DSBN_CONSUMER_MODE=find_package      find_package(sbn) from an install prefix (CMAKE_PREFIX_PATH)
 #   -DSBN_CONSUMER_MODE=add_subdirectory  add_subdirectory(SBN_SOURCE_DIR)
 #   -DSBN_CONSUMER_MODE=fetchcontent      FetchContent from SBN_FETCH_URL (a source tarball)
+#   -DSBN_CONSUMER_MODE=fetchcontent_git  FetchContent from SBN_GIT_URL at SBN_GIT_TAG (a git repository)
 cmake_minimum_required(VERSION 3.25)
 project(sbn_consumer LANGUAGES C CXX)
 
@@ -14,6 +15,10 @@ elseif(SBN_CONSUMER_MODE STREQUAL "fetchcontent")
   include(FetchContent)
   FetchContent_Declare(sbn URL ${SBN_FETCH_URL})
   FetchContent_MakeAvailable(sbn)
+elseif(SBN_CONSUMER_MODE STREQUAL "fetchcontent_git")
+  include(FetchContent)
+  FetchContent_Declare(sbn GIT_REPOSITORY ${SBN_GIT_URL} GIT_TAG ${SBN_GIT_TAG})
+  FetchContent_MakeAvailable(sbn)
 else()
   message(FATAL_ERROR "unknown SBN_CONSUMER_MODE '${SBN_CONSUMER_MODE}'")
 endif()
@@ -24,17 +29,20 @@ foreach(t sbn-gen sbn-bake sbn-speed sbn_simulation sbn_table_writer)
   endif()
 endforeach()
 
-# The headers must be warning-free in a strict consumer build.
+# The headers must be warning-free in a strict consumer build, conversions included. The
+# checks see the sbn headers as their own code (NO_SYSTEM_FROM_IMPORTED: find_package's
+# -isystem would hide warnings), so every route compiles them under the same flags.
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
-  add_compile_options(-Wall -Wextra -Wpedantic -Werror)
+  add_compile_options(-Wall -Wextra -Wpedantic -Wconversion -Werror)
 endif()
 
 add_executable(check_c check_c.c)
 target_link_libraries(check_c PRIVATE sbn::tables sbn::table_loader)
-set_target_properties(check_c PROPERTIES C_STANDARD 99 C_EXTENSIONS OFF)
+set_target_properties(check_c PROPERTIES C_STANDARD 90 C_EXTENSIONS OFF NO_SYSTEM_FROM_IMPORTED ON)
 
 add_executable(check_cpp check_cpp.cpp check_cpp_list.cpp)
 target_link_libraries(check_cpp PRIVATE sbn::tables sbn::table_loader)
+set_target_properties(check_cpp PROPERTIES NO_SYSTEM_FROM_IMPORTED ON)
 
 # The shader #includes the table headers from SBN_TABLES_INCLUDE_DIR (set by sbnConfig.cmake,
 # or by sbn itself when added as a subdirectory).

@@ -5,6 +5,7 @@
 // usage: run_shader DATA_DIR
 #include <vulkan/vulkan.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -159,6 +160,9 @@ int run(const std::string& dir) {
                 "main",
                 nullptr};
   cpci.layout = layout;
+  // The driver's compile of the const-array table at the default cut-off, bounded: on
+  // lavapipe the work happens partly at pipeline creation, mostly at the first dispatch.
+  const auto compile_start = std::chrono::steady_clock::now();
   VkPipeline pipeline;
   check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &cpci, nullptr, &pipeline), "vkCreateComputePipelines");
 
@@ -214,6 +218,8 @@ int run(const std::string& dir) {
   submit.pCommandBuffers = &cmd;
   check(vkQueueSubmit(queue, 1, &submit, VK_NULL_HANDLE), "vkQueueSubmit");
   check(vkQueueWaitIdle(queue), "vkQueueWaitIdle");
+  const double compile_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - compile_start).count();
 
   // Compare: the points bit for bit, the payload checksum of what the shader read, and the
   // checksums the header macros carry.
@@ -230,6 +236,13 @@ int run(const std::string& dir) {
   if (sbn::fnv1a64(got, 12 * size_t(small.n)) != small.checksum ||
       sbn::fnv1a64(got + 12 * size_t(small.n), 12 * size_t(large.n)) != large.checksum) {
     std::fprintf(stderr, "run_shader: checksum of the shader's points differs from the .bin's\n");
+    ++failures;
+  }
+  // docs/library.md: about 0.7 s of wall time on a loaded 2-core machine; N = 1024 took minutes.
+  constexpr double kCompileBoundSeconds = 20;
+  if (compile_seconds > kCompileBoundSeconds) {
+    std::fprintf(stderr, "run_shader: pipeline creation and first dispatch took %.1f s (bound %.0f s)\n",
+                 compile_seconds, kCompileBoundSeconds);
     ++failures;
   }
   const auto* s = static_cast<const uint32_t*>(sums.mapped);
@@ -255,8 +268,9 @@ int run(const std::string& dir) {
   vkDestroyInstance(instance, nullptr);
   if (validation_errors) std::fprintf(stderr, "run_shader: %d validation errors\n", validation_errors);
   if (failures || validation_errors) return 1;
-  std::printf("run_shader: %u + %u points and both checksums match the .bin files%s\n", small.n, large.n,
-              validation ? " (validation on)" : "");
+  std::printf(
+      "run_shader: %u + %u points and both checksums match the .bin files%s; pipeline + first dispatch %.2f s\n",
+      small.n, large.n, validation ? " (validation on)" : "", compile_seconds);
   return 0;
 }
 
