@@ -8,6 +8,7 @@
 #include "tables/manifest.h"
 #include "tables/table_export.h"
 #include "tables/table_loader.h"
+#include "tables/table_merge.h"
 #include "util/atomic_file.h"
 #include "util/directory_lock.h"
 #include "util/hex.h"
@@ -19,6 +20,7 @@ const char* kHelp =
     "       sbn-table dump FILE\n"
     "       sbn-table export --format csv|json|npy FILE --out OUT|-\n"
     "       sbn-table regenerate DIR\n"
+    "       sbn-table merge DIR... --out DIR [--allow-mismatch]\n"
     "\n"
     "verify  checks each FILE: a .bin table (magic, version, endianness, sizes, checksums,\n"
     "        unit vectors) or a manifest.json (every listed file (.bin, .h, .hlsl, .wgsl)\n"
@@ -34,6 +36,10 @@ const char* kHelp =
     "        sbn_tables.h, manifest.json) from its .bin files and the manifest's settings,\n"
     "        without re-running the simulation; the .bin files must verify and are kept\n"
     "        byte for byte. One transaction, as a bake writes. Same DIR, same bytes.\n"
+    "merge   joins table sets baked apart (one size per machine) into the set --out DIR,\n"
+    "        as one transaction. Every shard must verify first; shards baked by another\n"
+    "        tool version, of another kind or with other settings are refused unless\n"
+    "        --allow-mismatch; a table in two shards must be the same table.\n"
     "\n"
     "Exit codes: 0 ok, 2 bad usage or bad input.\n";
 
@@ -109,15 +115,41 @@ int regenerate(const std::string& dir) {
   return 0;
 }
 
+// The shards in --out as one table set; a refusal is exit 2 with nothing written.
+int merge(const sbn::Args& args, const std::vector<std::string>& shards) {
+  if (!args.has("out")) throw sbn::UsageError("merge needs --out DIR");
+  const std::string out = args.get("out", "");
+  if (out.empty() || out == "-") throw sbn::UsageError("--out: merge writes a directory");
+  std::string command = "sbn-table merge";
+  for (const std::string& s : shards) command += " " + s;
+  command += " --out " + out + (args.has("allow-mismatch") ? " --allow-mismatch" : "");
+  size_t count = 0;
+  try {
+    count = sbn::merge_table_sets(shards, out, {args.has("allow-mismatch"), command});
+  } catch (const sbn::MergeRefused& e) {
+    throw sbn::UsageError(std::string(e.what()) + " (nothing was written)");
+  } catch (const std::invalid_argument& e) {  // the command text (it goes into every header)
+    throw sbn::UsageError(e.what());
+  }
+  std::printf("%s: merged %zu tables from %zu shards\n", out.c_str(), count, shards.size());
+  return 0;
+}
+
 int run(int argc, char** argv) {
-  sbn::Args args(argc, argv, {"format", "out"}, {"help"});
+  sbn::Args args(argc, argv, {"format", "out"}, {"help", "allow-mismatch"});
   if (args.has("help")) {
     std::printf("%s", kHelp);
     return 0;
   }
   const std::vector<std::string>& pos = args.positional();
-  if (pos.empty()) throw sbn::UsageError("missing command: verify, dump, export or regenerate (see --help)");
+  if (pos.empty()) throw sbn::UsageError("missing command: verify, dump, export, regenerate or merge (see --help)");
   const std::string& command = pos[0];
+  if (command == "merge") {
+    if (args.has("format")) throw sbn::UsageError("--format belongs to export");
+    if (pos.size() < 2) throw sbn::UsageError("merge needs at least one shard DIR");
+    return merge(args, std::vector<std::string>(pos.begin() + 1, pos.end()));
+  }
+  if (args.has("allow-mismatch")) throw sbn::UsageError("--allow-mismatch belongs to merge");
   if (command != "export" && (args.has("format") || args.has("out")))
     throw sbn::UsageError("--format and --out belong to export");
   if (command == "verify") {
@@ -138,7 +170,7 @@ int run(int argc, char** argv) {
     if (pos.size() != 2) throw sbn::UsageError("regenerate takes exactly one DIR");
     return regenerate(pos[1]);
   }
-  throw sbn::UsageError("unknown command '" + command + "' (expected verify, dump, export or regenerate)");
+  throw sbn::UsageError("unknown command '" + command + "' (expected verify, dump, export, regenerate or merge)");
 }
 
 }  // namespace

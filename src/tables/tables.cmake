@@ -12,7 +12,7 @@ target_link_libraries(sbn_table_writer PUBLIC sbn_table_loader PRIVATE sbn_util)
 
 # nlohmann-json is PUBLIC here only because manifest.h carries the free-form tuning
 # record as nlohmann::json; OpenSSL (SHA-256) stays private.
-add_library(sbn_table_manifest STATIC tables/sha256.cpp tables/manifest.cpp)
+add_library(sbn_table_manifest STATIC tables/sha256.cpp tables/manifest.cpp tables/table_merge.cpp)
 target_link_libraries(sbn_table_manifest PUBLIC sbn_table_writer nlohmann_json::nlohmann_json
                       PRIVATE sbn_util OpenSSL::Crypto)
 

@@ -11,8 +11,8 @@ set(SBN_TABLES_TEST_DEFS
 
 add_executable(tables_tests bin_test.cpp header_test.cpp manifest_test.cpp oct32_test.cpp cli_test.cpp
                transaction_test.cpp export_test.cpp loader_c_test.cpp
-               progressive_table_test.cpp)
-target_link_libraries(tables_tests PRIVATE sbn_table_manifest GTest::gtest_main)
+               progressive_table_test.cpp merge_test.cpp)
+target_link_libraries(tables_tests PRIVATE sbn_table_manifest sbn_util GTest::gtest_main)
 target_compile_definitions(tables_tests PRIVATE ${SBN_TABLES_TEST_DEFS})
 add_dependencies(tables_tests sbn-table)
 gtest_discover_tests(tables_tests TEST_PREFIX "tables." PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
@@ -22,3 +22,8 @@ target_include_directories(tables_vulkan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(tables_vulkan_tests PRIVATE sbn_table_manifest sbn_device GTest::gtest_main)
 target_compile_definitions(tables_vulkan_tests PRIVATE ${SBN_TABLES_TEST_DEFS})
 gtest_discover_tests(tables_vulkan_tests TEST_PREFIX "tables." PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
+
+# Shards baked by sbn-bake in separate processes, merged (lavapipe, a few seconds).
+add_test(NAME tables.merge_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/merge_cli_test.sh $<TARGET_FILE:sbn-bake>
+                                       $<TARGET_FILE:sbn-table>)
+set_tests_properties(tables.merge_cli PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}" TIMEOUT 300)

@@ -22,9 +22,9 @@ TEST(Cli, HelpExitsZero) {
 TEST(Cli, BadUsageIsOneLineAndExitTwo) {
   std::string out;
   EXPECT_EQ(run_command(tool(), &out), 2);
-  EXPECT_EQ(out, "sbn-table: missing command: verify, dump, export or regenerate (see --help)\n");
+  EXPECT_EQ(out, "sbn-table: missing command: verify, dump, export, regenerate or merge (see --help)\n");
   EXPECT_EQ(run_command(tool() + " frobnicate", &out), 2);
-  EXPECT_EQ(out, "sbn-table: unknown command 'frobnicate' (expected verify, dump, export or regenerate)\n");
+  EXPECT_EQ(out, "sbn-table: unknown command 'frobnicate' (expected verify, dump, export, regenerate or merge)\n");
   EXPECT_EQ(run_command(tool() + " verify --bogus x", &out), 2);
   EXPECT_EQ(out, "sbn-table: unknown option --bogus (see --help)\n");
 }
