@@ -5,10 +5,10 @@
 // usage: run_shader DATA_DIR
 #include <vulkan/vulkan.h>
 
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -162,7 +162,8 @@ int run(const std::string& dir) {
   cpci.layout = layout;
   // The driver's compile of the const-array table at the default cut-off, bounded: on
   // lavapipe the work happens partly at pipeline creation, mostly at the first dispatch.
-  const auto compile_start = std::chrono::steady_clock::now();
+  // Process CPU time (every thread), so a loaded machine does not move it much.
+  const std::clock_t compile_start = std::clock();
   VkPipeline pipeline;
   check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &cpci, nullptr, &pipeline), "vkCreateComputePipelines");
 
@@ -218,8 +219,7 @@ int run(const std::string& dir) {
   submit.pCommandBuffers = &cmd;
   check(vkQueueSubmit(queue, 1, &submit, VK_NULL_HANDLE), "vkQueueSubmit");
   check(vkQueueWaitIdle(queue), "vkQueueWaitIdle");
-  const double compile_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - compile_start).count();
+  const double compile_seconds = double(std::clock() - compile_start) / CLOCKS_PER_SEC;
 
   // Compare: the points bit for bit, the payload checksum of what the shader read, and the
   // checksums the header macros carry.
@@ -238,10 +238,10 @@ int run(const std::string& dir) {
     std::fprintf(stderr, "run_shader: checksum of the shader's points differs from the .bin's\n");
     ++failures;
   }
-  // docs/library.md: about 0.7 s of wall time on a loaded 2-core machine; N = 1024 took minutes.
+  // docs/library.md: the const array of 32 points costs lavapipe ~0.3 s of CPU (64: ~1.2 s, 1024: minutes).
   constexpr double kCompileBoundSeconds = 20;
   if (compile_seconds > kCompileBoundSeconds) {
-    std::fprintf(stderr, "run_shader: pipeline creation and first dispatch took %.1f s (bound %.0f s)\n",
+    std::fprintf(stderr, "run_shader: pipeline creation and first dispatch took %.1f s of CPU (bound %.0f s)\n",
                  compile_seconds, kCompileBoundSeconds);
     ++failures;
   }
@@ -269,7 +269,7 @@ int run(const std::string& dir) {
   if (validation_errors) std::fprintf(stderr, "run_shader: %d validation errors\n", validation_errors);
   if (failures || validation_errors) return 1;
   std::printf(
-      "run_shader: %u + %u points and both checksums match the .bin files%s; pipeline + first dispatch %.2f s\n",
+      "run_shader: %u + %u points and both checksums match the .bin files%s; pipeline + first dispatch %.2f s CPU\n",
       small.n, large.n, validation ? " (validation on)" : "", compile_seconds);
   return 0;
 }
@@ -281,6 +281,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: run_shader DATA_DIR\n");
     return 2;
   }
+  // Mesa's shader cache would hide the driver's compile time from the bound below.
+  setenv("MESA_SHADER_CACHE_DISABLE", "true", 1);
   try {
     return run(argv[1]);
   } catch (const std::exception& e) {
