@@ -12,14 +12,28 @@
 namespace sbn {
 
 ProgressiveOptions default_progressive_options() {
+  // docs/progressive.md, "The trade-off front": greedy insertion, light power-of-two and
+  // full-set weights, aligned blocks, multiplicative-weight rounds toward the targets, then the
+  // full set pressed below spherical Fibonacci.
   ProgressiveOptions o;
   o.first_level = 16;
-  o.reorder_passes = 1;
+  o.insertion = Insertion::GreedySum;
+  o.pool = 65536;
+  o.reorder_passes = 0;
   o.weights.min_prefix = 16;
   o.weights.every_prefix = 1;
-  o.weights.power_of_two = 8;
-  o.weights.full_set = 2;
-  o.descent.max_iterations = 500;  // per descent; more changes the prefixes by < 0.5% (docs/progressive.md)
+  o.weights.power_of_two = 1;
+  o.weights.full_set = 1;
+  o.weights.block = 0.25;
+  o.emphasis_rounds = 5;
+  o.emphasis_power = 16;
+  o.targets.prefix = 1.14;
+  o.targets.block = 1.20;
+  o.targets.power = 1.05;
+  o.targets.full = 1.005;
+  o.targets.limit_power_scale = 1;
+  o.targets.full_limit = 1.0055;
+  o.descent.max_iterations = 300;  // per descent
   return o;
 }
 
@@ -90,7 +104,7 @@ ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
                       {"objective_after", l.objective_after},
                       {"seconds", ms(l.seconds)}});
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  out.tuning = {{"method", "hierarchical insertion + prefix-weighted eq. 4 descent"},
+  out.tuning = {{"method", "greedy insertion + prefix- and block-weighted eq. 4 descent, multiplicative-weight rounds"},
                 {"levels", levels},
                 {"prefixes", prefix_report(out.points, standalone)},
                 {"seconds", ms(out.seconds)}};

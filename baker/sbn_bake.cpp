@@ -43,7 +43,7 @@ const char* kHelp =
     "  --iterations K       dynamics iteration limit per candidate (default 2000)\n"
     "  --candidates C       qs candidates on the first start (default 2)\n"
     "  --descent-iterations K  L-BFGS iteration limit of the eq. 4 descent (default 3000;\n"
-    "                       with --progressive 500 per descent)\n"
+    "                       with --progressive 300 per descent)\n"
     "  --seed S             seed of the first random start (default 1; more starts use S+1, ...)\n"
     "  --force              re-bake sizes that are already current\n"
     "  --progressive        bake progressive tables instead (sbn_progressive_NNNN): every prefix\n"
@@ -164,6 +164,16 @@ int bake(int argc, char** argv) {
                                        {"power_of_two", pw.power_of_two},
                                        {"full_set", pw.full_set},
                                        {"block", pw.block}}},
+                                     {"emphasis",
+                                      {{"rounds", progressive_options.emphasis_rounds},
+                                       {"power", progressive_options.emphasis_power},
+                                       {"targets",
+                                        {{"prefix", progressive_options.targets.prefix},
+                                         {"block", progressive_options.targets.block},
+                                         {"power_of_two_to_standalone", progressive_options.targets.power},
+                                         {"full_to_standalone", progressive_options.targets.full},
+                                         {"limit_power_scale", progressive_options.targets.limit_power_scale},
+                                         {"full_limit_to_standalone", progressive_options.targets.full_limit}}}}},
                                      {"seed", progressive_options.seed},
                                      {"descent",
                                       {{"method", "lbfgs-double"},

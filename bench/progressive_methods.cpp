@@ -37,6 +37,8 @@ const char* kHelp =
     "  --insertion I       gap (default) or greedy            --pool P         greedy pool (default 65536)\n"
     "  --block B           aligned-block share (default 0)   --emphasis R,P   R multiplicative-weight rounds, power P\n"
     "  --targets P,B,W,F   their targets (x1000): prefix, block, power of two and full set to standalone\n"
+    "  --limit-scale S     exponent scale of the power-of-two and full-set targets (default 4)\n"
+    "  --full-limit L      x1000: the full set's ratio to standalone the build presses to (default 1005.5)\n"
     "  --greedy-sequence   no levels and no descent: the greedy chord-sum sequence of N points\n"
     "                      from a pool of --pool points (the s = -1 greedy energy sequence)\n"
     "  --input FILE        start from these points ('x y z'); --iterations 1 only measures; --order orders\n"
@@ -49,7 +51,7 @@ int run(int argc, char** argv) {
   sbn::Args args(argc, argv,
                  {"n", "seed", "candidates", "min-prefix", "every", "power-of-two", "full-set", "iterations", "stall",
                   "out", "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label",
-                  "insertion", "pool", "block", "emphasis", "targets"},
+                  "insertion", "pool", "block", "emphasis", "targets", "limit-scale", "full-limit"},
                  {"order", "help", "greedy-sequence"});
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
@@ -73,6 +75,8 @@ int run(int argc, char** argv) {
     if (e.size() != 2) throw sbn::UsageError("--emphasis: ROUNDS,POWER");
     o.emphasis_rounds = e[0], o.emphasis_power = e[1];
   }
+  o.targets.full_limit = args.number("full-limit", o.targets.full_limit * 1000, 1000, 100000) / 1000;
+  o.targets.limit_power_scale = args.number("limit-scale", o.targets.limit_power_scale, 0, 1000);
   if (args.has("targets")) {
     std::vector<uint32_t> t = args.integer_list("targets", "", 1000, 100000);
     if (t.size() != 4) throw sbn::UsageError("--targets: PREFIX,BLOCK,POWER,FULL in thousandths");

@@ -128,6 +128,17 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
       r.stop = again.stop;
       r.objective_after = progressive_objective(b.points, subset_weights(size, weights));
     }
+    // The last level's full set is a limit, not a figure to trade: press it until it is met.
+    for (uint32_t t = 0; level + 1 == sizes.size() && weights.full_set > 0 && o.emphasis_rounds > 0 &&
+                         t < o.targets.full_limit_tries && emphasis.full_to_standalone(b.points) > o.targets.full_limit;
+         ++t) {
+      emphasis.press_full(4.0);
+      ProgressiveResult again = descend_progressive(b.points, emphasis.weights(), settings);
+      b.points = std::move(again.points);
+      r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
+      r.stop = again.stop;
+      r.objective_after = progressive_objective(b.points, subset_weights(size, weights));
+    }
     ProgressiveLevel l{size, r.iterations, r.evaluations, r.stop, r.objective_before, r.objective_after, r.seconds};
     b.levels.push_back(l);
     if (o.log) {

@@ -46,6 +46,10 @@ void SubsetEmphasis::update(const Points& points) {
   }
 }
 
+double SubsetEmphasis::full_to_standalone(const Points& points) const {
+  return prefix_energies(points).back() / conjectured_optimum(n_) / targets_.standalone_ratio(n_);
+}
+
 SubsetWeights SubsetEmphasis::weights() const {
   // prefix_weights' parts, apart: every prefix, the powers' extra, the full set's extra.
   PrefixWeights every = base_;

@@ -20,6 +20,12 @@ struct EmphasisTargets {
   // The powers of two and the full set are limits to meet rather than figures to balance:
   // their exponent is this many times the others', so a miss gains weight fast.
   double limit_power_scale = 4;
+  // The table's full set must end below this (times the standalone ratio): after the rounds,
+  // the full set's weight is raised 4-fold and the set descended again until it does (at most
+  // full_limit_tries times). The bake writes no table above spherical Fibonacci, which is
+  // 1.0066 above the standalone table at N = 4096.
+  double full_limit = 1.0055;
+  uint32_t full_limit_tries = 4;
   // Ratio to the optimum of the standalone table of each size (sbn_NNNN); sizes not given
   // take kStandaloneRatio, what the baked tables reach (1.0058 to 1.0065 for N = 32..4096).
   std::map<uint32_t, double> standalone;
@@ -35,6 +41,9 @@ class SubsetEmphasis {
   // [kMinFactor, kMaxFactor] so no subset's weight vanishes or swamps the rest.
   void update(const Points& points);
   SubsetWeights weights() const;
+  // The full set's ratio to its standalone table, in `points`.
+  double full_to_standalone(const Points& points) const;
+  void press_full(double factor) { full_factor_ *= factor; }
   static constexpr double kMinFactor = 1e-3, kMaxFactor = 1e3;
 
  private:

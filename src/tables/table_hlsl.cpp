@@ -42,6 +42,10 @@ std::string format_hlsl(const Table& t, const HeaderOrigin& origin) {
     h += "// Progressive: the first K points are a good K-point set, each of weight " + M + "_WEIGHT(K).\n";
     h += "#define " + M + "_PROGRESSIVE 1\n";
     h += "#define " + M + "_WEIGHT(count) (12.566370614359172 / float(count))\n";
+    h += "// Frame t of K directions a frame (K a power of two): the aligned block [t K, (t + 1) K).\n";
+    h += "#define " + M + "_BLOCK_OK(frame, count) ((count) >= 1 && ((count) & ((count) - 1)) == 0 && (frame) < " + M +
+         "_N / (count))\n";
+    h += "#define " + M + "_BLOCK_SAMPLE(frame, count, i) " + M + "_SAMPLE((frame) * (count) + (i))\n";
   }
   h += "\n// A static const array up to SBN_CONST_ARRAY_MAX_N points, else a ByteAddressBuffer that holds the\n"
        "// .bin payload (file bytes 56..end): declare \"" +

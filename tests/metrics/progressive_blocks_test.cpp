@@ -162,6 +162,23 @@ TEST(SubsetEmphasis, SubsetsAboveTheirTargetGainWeightAndThoseBelowLoseIt) {
   EXPECT_GE(d.prefix[19], base.prefix[19] * SubsetEmphasis::kMinFactor);
 }
 
+TEST(ProgressiveBuild, PressingTheFullSetLowersItsEnergy) {
+  ProgressiveOptions o;
+  o.insertion = Insertion::GreedySum;
+  o.pool = 4096;
+  o.weights.power_of_two = 1, o.weights.full_set = 0.25, o.weights.block = 0.25;
+  o.emphasis_rounds = 1;
+  o.descent.max_iterations = 100;
+  o.targets.full_limit = 1.0;  // out of reach: every try is taken
+  o.targets.full_limit_tries = 0;
+  ProgressiveBuild plain = build_progressive(128, o);
+  o.targets.full_limit_tries = 2;
+  ProgressiveBuild pressed = build_progressive(128, o);
+  EXPECT_LT(energy(pressed.points), energy(plain.points));
+  ProgressiveBuild again = build_progressive(128, o);
+  EXPECT_EQ(again.points, pressed.points);  // seeded and thread-count independent
+}
+
 TEST(GreedyInsertion, EachPointRaisesTheSummedChordAtLeastAsMuchAsThePoolsBest) {
   Points p = random_points(20, 3);
   Points before = p;

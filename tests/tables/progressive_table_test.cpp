@@ -98,6 +98,31 @@ TEST(ProgressiveTable, CMacrosTakeTheCountAtRunTime) {
   EXPECT_EQ(run_command((dir / "p").string() + " 0", &out), 4);
 }
 
+// The frame macros: block t of K points is points [t K, (t + 1) K), K a power of two, inside the table.
+TEST(ProgressiveTable, CFrameMacrosCheckTheBlockAndIndexIt) {
+  auto dir = write_mixed_set();
+  write_text(dir / "frame.c",
+             "#include <stdio.h>\n#include <stdlib.h>\n#include \"sbn_progressive_2000.h\"\n"
+             "int main(int argc, char** argv) {\n"
+             "  int frame = atoi(argv[1]), count = atoi(argv[2]);\n"
+             "  if (!SBN_PROGRESSIVE_2000_BLOCK_OK(frame, count)) return 4;\n"
+             "  printf(\"%.9g\\n\", SBN_PROGRESSIVE_2000_BLOCK_SAMPLE(frame, count, 1)[0]);\n  return 0;\n}\n");
+  std::string out, cmd = std::string(SBN_CC) + " -std=c99 -Wall -Wextra -Wpedantic -Werror -o " +
+                         (dir / "f").string() + " " + (dir / "frame.c").string();
+  ASSERT_EQ(run_command(cmd, &out), 0) << out;
+  Table t = progressive_table(2000);
+  ASSERT_EQ(run_command((dir / "f").string() + " 3 16", &out), 0) << out;
+  char expect[64];
+  std::snprintf(expect, sizeof expect, "%.9g\n", double(t.xyz[3 * (3 * 16 + 1)]));
+  EXPECT_EQ(out, expect);
+  EXPECT_EQ(run_command((dir / "f").string() + " 124 16", &out), 0);  // [1984, 2000): the last whole block
+  EXPECT_EQ(run_command((dir / "f").string() + " 125 16", &out), 4);  // would end past 2000
+  EXPECT_EQ(run_command((dir / "f").string() + " 0 24", &out), 4);    // not a power of two
+  EXPECT_EQ(run_command((dir / "f").string() + " 0 0", &out), 4);
+  EXPECT_EQ(run_command((dir / "f").string() + " 0 1024", &out), 0);
+  EXPECT_EQ(run_command((dir / "f").string() + " 1 1024", &out), 4);
+}
+
 TEST(ProgressiveTable, GlslMacrosCompileOnBothPaths) {
   auto dir = write_mixed_set();
   for (const char* prelude : {"#define SBN_CONST_ARRAY_MAX_N 64\n", "#define SBN_CONST_ARRAY_MAX_N 0\n"}) {
@@ -111,6 +136,8 @@ TEST(ProgressiveTable, GlslMacrosCompileOnBothPaths) {
         "void main() {\n  vec3 s = vec3(0.0);\n"
         "  for (uint i = 0u; i < count; ++i) s += SBN_PROGRESSIVE_2000_SAMPLE(i) * SBN_PROGRESSIVE_2000_WEIGHT(count);\n"
         "  if (SBN_PROGRESSIVE_0064_COUNT_OK(count)) s += SBN_PROGRESSIVE_0064_SAMPLE(0u);\n"
+        "  if (SBN_PROGRESSIVE_2000_BLOCK_OK(count, 16u)) s += SBN_PROGRESSIVE_2000_BLOCK_SAMPLE(count, 16u, 3u);\n"
+        "  if (SBN_PROGRESSIVE_0064_BLOCK_OK(1, 32)) s += SBN_PROGRESSIVE_0064_BLOCK_SAMPLE(1, 32, 0);\n"
         "  o[0] = s.x + float(SBN_PROGRESSIVE_2000_PROGRESSIVE);\n}\n";
     write_text(dir / "t.comp", src);
     std::string out, cmd = std::string(SBN_GLSLANG) + " -V --target-env vulkan1.2 -o " + (dir / "t.spv").string() +
