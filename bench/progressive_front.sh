@@ -22,17 +22,23 @@ run() {  # label n arguments...
   local label=$1 n=$2; shift 2
   "$tool" --n "$n" --standalone "$tmp/standalone.txt" --label "$label" "$@" 2> "$tmp/log" > "$tmp/row"
   local bands blocks
-  bands=$(grep -o 'band \[[0-9,]*\]: median [0-9.]* worst [0-9.]*' "$tmp/log" | sed 's/band //; s/: median /:/; s/ worst /\//' | tr '\n' ' ')
+  bands=$(grep -o 'band \[[0-9,]*\]: median [0-9.]* worst [0-9.]*' "$tmp/log" | sed 's/band \[//; s/\]//; s/,/-/; s/: median /:/; s/ worst /\//' | tr '\n' ' ')
   blocks=$(grep -o 'blocks K=[0-9]* x[0-9]*: median [0-9.]* worst [0-9.]*' "$tmp/log" | sed 's/blocks K=//; s/ x[0-9]*: median /:/; s/ worst /\//' | tr '\n' ' ')
   echo "$(cat "$tmp/row"),${bands% },${blocks% },$*" >> "$out"
 }
 g="--insertion greedy --iterations 300"
+off="--full-limit 100000"  # no full-set press
 run greedy-sequence 1024 --greedy-sequence --pool 200000
 run previous-bake 1024 --reorder 1 --power-of-two 8 --full-set 2 --iterations 500
-run greedy-prefixes-only 512 --insertion greedy --power-of-two 0 --full-set 0.25 --iterations 500
-run greedy+blocks 512 --insertion greedy --reorder 1 --power-of-two 0 --full-set 0.25 --block 0.25 --iterations 500
+run greedy-descent 1024 --insertion greedy --power-of-two 8 --full-set 2 --iterations 500
+run greedy+blocks 1024 --insertion greedy --power-of-two 8 --full-set 2 --block 1 --iterations 500
 run greedy+reorder+blocks 1024 --insertion greedy --reorder 1 --power-of-two 8 --full-set 2 --block 1 --iterations 500
-run mw-balanced 1024 $g --power-of-two 1 --full-set 1 --block 0.25 --emphasis 5,16 --targets 1140,1200,1050,1005
-run mw-full4 1024 $g --power-of-two 1 --full-set 4 --block 0.25 --emphasis 5,16 --targets 1140,1200,1050,1005
-run mw-full4-power2 1024 $g --power-of-two 2 --full-set 4 --block 0.5 --emphasis 5,16 --targets 1140,1200,1040,1003
+run prefixes-only-512 512 --insertion greedy --power-of-two 0 --full-set 0.25 --iterations 500
+run prefixes+blocks-512 512 --insertion greedy --reorder 1 --power-of-two 0 --full-set 0.25 --block 0.25 --iterations 500
+run mw-tails 1024 $g --reorder 1 --power-of-two 8 --full-set 2 --block 1 --emphasis 3,8 --targets 1150,1250,1050,1004 $off
+run mw-balanced 1024 $g --power-of-two 1 --full-set 1 --block 0.25 --emphasis 5,16 --targets 1140,1200,1050,1005 --limit-scale 1 $off
+run mw-limits-x4 1024 $g --power-of-two 1 --full-set 1 --block 0.25 --emphasis 5,16 --targets 1140,1200,1050,1005 $off
+run mw-full4 1024 $g --power-of-two 1 --full-set 4 --block 0.25 --emphasis 5,16 --targets 1140,1200,1050,1005 $off
+run mw-full4-power2 1024 $g --power-of-two 2 --full-set 4 --block 0.5 --emphasis 5,16 --targets 1140,1200,1040,1003 $off
+run bake-defaults 1024 $g --power-of-two 1 --full-set 1 --block 0.25 --emphasis 5,16 --targets 1140,1200,1050,1005 --limit-scale 1
 echo "wrote $out"

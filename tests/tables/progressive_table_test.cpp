@@ -104,7 +104,7 @@ TEST(ProgressiveTable, CFrameMacrosCheckTheBlockAndIndexIt) {
   write_text(dir / "frame.c",
              "#include <stdio.h>\n#include <stdlib.h>\n#include \"sbn_progressive_2000.h\"\n"
              "int main(int argc, char** argv) {\n"
-             "  int frame = atoi(argv[1]), count = atoi(argv[2]);\n"
+             "  int frame = argc > 2 ? atoi(argv[1]) : -1, count = argc > 2 ? atoi(argv[2]) : 0;\n"
              "  if (!SBN_PROGRESSIVE_2000_BLOCK_OK(frame, count)) return 4;\n"
              "  printf(\"%.9g\\n\", SBN_PROGRESSIVE_2000_BLOCK_SAMPLE(frame, count, 1)[0]);\n  return 0;\n}\n");
   std::string out, cmd = std::string(SBN_CC) + " -std=c99 -Wall -Wextra -Wpedantic -Werror -o " +
