@@ -2,7 +2,7 @@
 # Is every committed table at a local minimum of eq. 4? Runs a double-precision L-BFGS
 # (sbn-descend, 300 iterations, other memory than the bake's) from each table in a manifest
 # (the plain ones: a progressive table is not a minimum of eq. 4 by design, docs/progressive.md)
-# and records the relative energy drop; the bar is 2e-6. Writes docs/local-minimum.csv.
+# and records the relative energy drop; the bar the tables must meet is 2e-6. Writes docs/local-minimum.csv.
 #
 # usage: bash bench/local_minimum_check.sh [BUILD_DIR] [MANIFEST] [OUT_CSV]
 set -euo pipefail

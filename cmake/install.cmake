@@ -18,7 +18,7 @@ install(TARGETS sbn_table_loader sbn_tables_data EXPORT sbnTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_SOURCE_DIR}/src/tables/table_loader.h ${PROJECT_SOURCE_DIR}/src/tables/table_loader_c.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sbn)
-# Whatever tables/ holds at install time (the lead's bake, or the user's own).
+# Whatever tables/ holds at install time (the committed bake, or the user's own).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tables/ DESTINATION ${SBN_TABLES_INSTALL_INCLUDE} FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/tables/ DESTINATION ${SBN_TABLES_INSTALL_DATA}
         FILES_MATCHING PATTERN "*.bin" PATTERN "manifest.json")

@@ -20,7 +20,7 @@ target_link_libraries(committed_tables_tests PRIVATE sbn_table_manifest sbn_qual
 target_compile_definitions(committed_tables_tests PRIVATE SBN_COMMITTED_TABLES="${PROJECT_SOURCE_DIR}/tables")
 gtest_discover_tests(committed_tables_tests TEST_PREFIX baker. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
 
-# Issue 11: lock, failed writes, damage reports, bad --out, non-regular targets, full stdout.
+# Nothing lost: lock, failed writes, damage reports, bad --out, non-regular targets, full stdout.
 add_test(NAME baker.sbn_bake_robustness
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sbn_bake_robustness_test.sh $<TARGET_FILE:sbn-bake>
                  $<TARGET_FILE:sbn-table> $<TARGET_FILE:sbn-gen> $<TARGET_FILE:sbn-eval>)

@@ -71,7 +71,7 @@ TEST(CommittedTables, EveryTableIsStructureFree) {
 }
 
 TEST(CommittedTables, SmallTablesSitAtALocalMinimumOfEq4) {
-  // The check: a double-precision local optimiser, a few hundred iterations from the
+  // The check the tables must pass: a double-precision local optimiser, a few hundred iterations from the
   // stored table, lowers it by at most 2e-6 (relative). Every size, with its timing, is in
   // bench/local_minimum_check.sh; here the sizes that take well under a second.
   Manifest m = read_manifest(kDir + "/manifest.json");

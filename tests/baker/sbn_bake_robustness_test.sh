@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Nothing lost, ever (issue 11), end to end: a second bake waits for the lock, a write that
+# Nothing lost, ever, end to end: a second bake waits for the lock, a write that
 # fails (file size limit) keeps the previous set byte for byte, damage is reported and never
 # dropped, user files in --out survive, a bad --out fails before any work, outputs refuse
 # non-regular targets, and a failed write to stdout is an error.

@@ -46,7 +46,7 @@ link "$work/fuzz_manifest" "$src/tests/fuzz/fuzz_manifest.cpp" "$src/src/tables/
 
 # Seed corpora: real tables (and damaged copies of one), typical size specs, and for glTF
 # the committed regression set (tests/fuzz/gltf_corpus: part of the KhronosGroup
-# glTF-Validator test files, and crafted files for the overflows of issue 11).
+# glTF-Validator test files, and crafted files for the size and offset overflows found in the readers).
 rm -rf "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf" "$work/corpus_manifest" "$work/set"
 mkdir -p "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf" "$work/corpus_manifest" "$work/set"
 cp "$src"/tables/sbn_0032.bin "$src"/tables/sbn_0064.bin "$work/corpus_tables/"
