@@ -14,7 +14,8 @@ list(JOIN SBN_NATIVE_FLAGS " " _flags)
 # The native kernel, compiled once per instruction-set variant (each its own symbol).
 add_library(sbn_bench_native OBJECT native_kernel.cpp native_kernel_512.cpp native_kernel_avx2.cpp
             native_common.cpp)
-target_compile_options(sbn_bench_native PRIVATE ${SBN_NATIVE_FLAGS} ${OpenMP_CXX_FLAGS})
+# -Werror=switch: the kernel's switch over sbn::Law must name every law (src/simulation/laws.h).
+target_compile_options(sbn_bench_native PRIVATE ${SBN_NATIVE_FLAGS} ${OpenMP_CXX_FLAGS} -Werror=switch)
 target_link_libraries(sbn_bench_native PRIVATE sbn_simulation OpenMP::OpenMP_CXX)
 set_source_files_properties(native_kernel.cpp PROPERTIES COMPILE_DEFINITIONS
   "SBN_VARIANT=kNativeMarchNative;SBN_VARIANT_NAME=\"native\";SBN_VARIANT_FLAGS=\"${_flags}\"")
@@ -40,7 +41,7 @@ target_link_libraries(sbn-speed PRIVATE sbn_bench_native sbn_cli sbn_simulation 
 
 # Smoke test (lavapipe, validation on): the tool runs end to end at a tiny N, and each native
 # variant agrees with the device to the bit and with the twin (exit code 1 otherwise).
-# The shader prototypes that sbn-speed-proto ran are archived, not built (archive/359ac55/).
+# The shader prototypes that sbn-speed-proto ran live in git only (commit 359ac55, bench/proto/).
 add_test(NAME sbn_speed_smoke COMMAND sbn-speed --sizes 64,128 --curve 64,128 --reps 1 --target-ms 1 --retries 0
          --native-variants)
 set_tests_properties(sbn_speed_smoke PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
@@ -55,7 +56,7 @@ set_tests_properties(sbn_accuracy_cost_smoke PROPERTIES ENVIRONMENT "${SBN_TEST_
 # The rendering statistics (bench/render_study.sh, docs/rendering-study.md); needs the renderer.
 if(SBN_BUILD_RENDER)
   add_executable(sbn-render-study render_study.cpp)
-  target_link_libraries(sbn-render-study PRIVATE sbn_render sbn_cli)
+  target_link_libraries(sbn-render-study PRIVATE sbn_render sbn_cli sbn_peers)
 endif()
 
 # The progressive-table experiments (docs/progressive.md).

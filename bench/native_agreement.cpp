@@ -5,10 +5,13 @@
 #include <cstring>
 
 #include "sets/basic_sets.h"
+#include "shaders/sim_float.h"
 #include "simulation/gpu_simulation.h"
 
 namespace sbn::bench {
 namespace {
+
+namespace si = sim_interface;
 
 constexpr uint32_t kIterations = 5;
 
@@ -46,64 +49,27 @@ Points edge_points() {
   return x;
 }
 
-std::vector<float> xyz_of(const Points& p) {
-  std::vector<float> v(3 * p.size());
-  for (size_t i = 0; i < p.size(); ++i) {
-    v[3 * i] = float(p[i].x);
-    v[3 * i + 1] = float(p[i].y);
-    v[3 * i + 2] = float(p[i].z);
-  }
-  return v;
-}
-
-// accel.comp's initial accelerations transcribed one target at a time, with no SIMD layout:
+// accel.comp's initial accelerations one target at a time, with no SIMD layout (the pair
+// weight is the shader's own law_weight_over_sin, shaders/sim_float.h):
 // the reference the native kernel is also checked against on starts the device path never
 // gets (prepare_start jitters pairs closer than 1e-6, where a theta floor would act).
 std::vector<float> scalar_accelerations(const NativeState& s) {
-  auto fmin_ = [](float a, float b) { return b < a ? b : a; };
-  auto fmax_ = [](float a, float b) { return a < b ? b : a; };
-  auto angle_between = [&](float sv, float cv) {
-    float ac = std::fabs(cv);
-    float t = fmin_(sv, ac) / fmax_(sv, ac);
-    float t2 = t * t;
-    float p =
-        t *
-        (1.0f + t2 * (-0.3333314528f +
-                      t2 * (0.1999355085f +
-                            t2 * (-0.1420889944f +
-                                  t2 * (0.1065626393f +
-                                        t2 * (-0.0752896400f +
-                                              t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
-    float r = sv > ac ? 1.5707963268f - p : p;
-    return cv < 0.0f ? 3.1415926536f - r : r;
-  };
-  std::vector<float> out(3 * s.n);
-  for (uint32_t i = 0; i < s.n; ++i) {
+  const uint32_t n = s.pc.n;
+  std::vector<float> out(3 * n);
+  for (uint32_t i = 0; i < n; ++i) {
     const float xi[3] = {s.x[i], s.y[i], s.z[i]};
     float total[3] = {0, 0, 0}, comp[3] = {0, 0, 0};
-    for (uint32_t j0 = 0; j0 < s.n; j0 += 32) {
+    for (uint32_t j0 = 0; j0 < n; j0 += si::BLOCK) {
       float part[3] = {0, 0, 0};
-      for (uint32_t j = j0; j < std::min(j0 + 32, s.n); ++j) {
+      for (uint32_t j = j0; j < std::min(j0 + si::BLOCK, n); ++j) {
         const float xj[3] = {s.x[j], s.y[j], s.z[j]};
         const float dv[3] = {xj[0] - xi[0], xj[1] - xi[1], xj[2] - xi[2]};
         const float c[3] = {dv[1] * xi[2] - dv[2] * xi[1], dv[2] * xi[0] - dv[0] * xi[2],
                             dv[0] * xi[1] - dv[1] * xi[0]};
         const float s2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
         const float cosv = xi[0] * xj[0] + xi[1] * xj[1] + xi[2] * xj[2];
-        const float sv = std::sqrt(s2);
-        float w;
-        if (s.law == 0) {
-          float theta = angle_between(sv, cosv);
-          float s_far = s.antipode > 0.0f ? fmax_(sv, -cosv * s.antipode) : sv;
-          w = 1.0f / (theta * theta * s_far);
-        } else if (s.law == 1) {
-          w = fmax_(cosv, 0.0f) / sv;
-        } else if (s.law == 3) {
-          w = 1.0f / std::sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]);
-        } else {
-          w = cosv / sv;
-        }
-        if (!(s2 > float(kMinSin2))) w = 0.0f;
+        const float chord2 = dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2];
+        const float w = si::law_weight_over_sin(uint32_t(s.law), s.round_antipode, s2, cosv, chord2, s.pc.antipode);
         for (int k = 0; k < 3; ++k) part[k] += c[k] * w;
       }
       for (int k = 0; k < 3; ++k) {  // Kahan
@@ -112,13 +78,13 @@ std::vector<float> scalar_accelerations(const NativeState& s) {
         total[k] = t;
       }
     }
-    float m = fmax_(fmax_(std::fabs(total[0]), std::fabs(total[1])), std::fabs(total[2]));
+    float m = si::max(si::max(std::fabs(total[0]), std::fabs(total[1])), std::fabs(total[2]));
     float len = 0.0f;
     if (m > 0.0f) {
       float u[3] = {total[0] / m, total[1] / m, total[2] / m};
       len = m * std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
     }
-    float f = len * s.qs2 > s.cap ? s.cap / len : s.qs2;
+    float f = len * s.pc.qs2 > s.pc.accel_cap ? s.pc.accel_cap / len : s.pc.qs2;
     for (int k = 0; k < 3; ++k) out[3 * i + k] = f * total[k];
   }
   return out;
@@ -143,14 +109,14 @@ void compare(float a, float b, Difference& row) {
 
 void compare_state(const GpuSimulation& gpu, const NativeState& s, bool positions, Difference& row) {
   std::vector<glm::dvec3> a = gpu.accelerations();
-  for (uint32_t i = 0; i < s.n; ++i) {
+  for (uint32_t i = 0; i < s.pc.n; ++i) {
     compare(float(a[i].x), s.ax[i], row);
     compare(float(a[i].y), s.ay[i], row);
     compare(float(a[i].z), s.az[i], row);
   }
   if (!positions) return;
   Points x = gpu.positions();
-  for (uint32_t i = 0; i < s.n; ++i) {
+  for (uint32_t i = 0; i < s.pc.n; ++i) {
     compare(float(x[i].x), s.x[i], row);
     compare(float(x[i].y), s.y[i], row);
     compare(float(x[i].z), s.z[i], row);
@@ -161,9 +127,9 @@ void compare_state(const GpuSimulation& gpu, const NativeState& s, bool position
 // d = a dt^2 / 2), in the shaders' float32 operations.
 BranchCensus count_branches(const NativeState& s) {
   BranchCensus c;
-  const float min_s2 = float(kMinSin2);
-  for (uint32_t i = 0; i < s.n; ++i) {
-    for (uint32_t j = 0; j < s.n; ++j) {
+  const uint32_t n = s.pc.n;
+  for (uint32_t i = 0; i < n; ++i) {
+    for (uint32_t j = 0; j < n; ++j) {
       if (j == i) continue;
       float dx = s.x[j] - s.x[i], dy = s.y[j] - s.y[i], dz = s.z[j] - s.z[i];
       float cx = dy * s.z[i] - dz * s.y[i], cy = dz * s.x[i] - dx * s.z[i], cz = dx * s.y[i] - dy * s.x[i];
@@ -171,18 +137,18 @@ BranchCensus count_branches(const NativeState& s) {
       float cosv = s.x[i] * s.x[j] + s.y[i] * s.y[j] + s.z[i] * s.z[j];
       if (s2 == 0.0f)
         ++c.zero_pairs;
-      else if (!(s2 > min_s2))
+      else if (!(s2 > si::MIN_S2))
         ++c.tiny_pairs;
-      else if (s.law == 0 && s.antipode > 0.0f && -cosv * s.antipode > std::sqrt(s2))
+      else if (s.round_antipode && -cosv * s.pc.antipode > std::sqrt(s2))
         ++c.rounded_pairs;
     }
     double len = glm::length(glm::dvec3(s.ax[i], s.ay[i], s.az[i]));
     if (len == 0.0) ++c.zero_totals;
-    if (len >= double(s.cap) * (1.0 - 1e-5)) ++c.capped;
-    const float h = 0.5f * s.dt * s.dt;
+    if (len >= double(s.pc.accel_cap) * (1.0 - 1e-5)) ++c.capped;
+    const float h = 0.5f * s.pc.dt * s.pc.dt;
     float mx = s.ax[i] * h, my = s.ay[i] * h, mz = s.az[i] * h;
     float m = std::sqrt(mx * mx + my * my + mz * mz);
-    if (m > s.max_step) ++c.moves_clamped;
+    if (m > s.pc.max_step) ++c.moves_clamped;
     if (m == 0.0f) ++c.moves_zero;
   }
   return c;
@@ -199,19 +165,19 @@ AgreementRow run_case(const Device& device, const NativeKernel& kernel, const st
   row.iterations = kIterations;
   GpuSimulation gpu(device, p, start);
   NativeState s;
-  native_init(s, kernel, xyz_of(gpu.positions()), p, gpu.qs(), gpu.antipode());
+  native_init(s, kernel, to_float_xyz(gpu.positions()), p, gpu.qs(), gpu.antipode());
   row.census = count_branches(s);
   compare_state(gpu, s, false, row.native);
   {
     std::vector<float> ref = scalar_accelerations(s);
     std::vector<glm::dvec3> a = gpu.accelerations();
-    for (uint32_t i = 0; i < s.n; ++i)
+    for (uint32_t i = 0; i < s.pc.n; ++i)
       for (int k = 0; k < 3; ++k) compare(float(a[i][k]), ref[3 * i + k], row.scalar);
   }
   gpu.run(1);
   kernel.iterate(s);
-  const float wmax = s.max_step / s.dt;
-  for (uint32_t i = 0; i < s.n; ++i)
+  const float wmax = s.pc.max_step / s.pc.dt;
+  for (uint32_t i = 0; i < s.pc.n; ++i)
     if (glm::length(glm::dvec3(s.vx[i], s.vy[i], s.vz[i])) >= double(wmax) * (1.0 - 1e-5))
       ++row.census.velocities_clamped;
   gpu.run(kIterations - 1);
@@ -240,8 +206,9 @@ std::vector<ScalarRow> check_raw_starts(const NativeKernel& kernel) {
   }
   x.push_back({double(1e-13f), 0, 1});
   std::vector<ScalarRow> rows;
-  for (Law law : {Law::InverseSquare, Law::Cosine, Law::CosineAll, Law::Chord})
+  for (const LawInfo& info : kLaws)
     for (double antipode : {0.0, 1e-2}) {
+      const Law law = info.law;
       if (antipode > 0 && law != Law::InverseSquare) continue;
       SimParams p;
       p.law = law;
@@ -250,9 +217,9 @@ std::vector<ScalarRow> check_raw_starts(const NativeKernel& kernel) {
       row.n = uint32_t(x.size());
       row.law = uint32_t(law);
       NativeState s;
-      native_init(s, kernel, xyz_of(x), p, default_qs(row.n, law), antipode);
+      native_init(s, kernel, to_float_xyz(x), p, default_qs(row.n, law), antipode);
       std::vector<float> ref = scalar_accelerations(s);
-      for (uint32_t i = 0; i < s.n; ++i) {
+      for (uint32_t i = 0; i < s.pc.n; ++i) {
         compare(s.ax[i], ref[3 * i], row.scalar);
         compare(s.ay[i], ref[3 * i + 1], row.scalar);
         compare(s.az[i], ref[3 * i + 2], row.scalar);
@@ -264,17 +231,16 @@ std::vector<ScalarRow> check_raw_starts(const NativeKernel& kernel) {
 
 std::vector<AgreementRow> check_agreement(const Device& device, const NativeKernel& kernel) {
   std::vector<AgreementRow> rows;
-  const Law laws[4] = {Law::InverseSquare, Law::Cosine, Law::CosineAll, Law::Chord};
   const Points random = random_points(1024, 1), edge = edge_points();
   SimParams defaults;
-  for (Law law : laws) rows.push_back(run_case(device, kernel, "random", law, random, defaults));
+  for (const LawInfo& l : kLaws) rows.push_back(run_case(device, kernel, "random", l.law, random, defaults));
   SimParams round_on = defaults, round_off = defaults;
   round_on.antipode_radius = 1e-2;
   round_off.antipode_radius = 0.0;
   rows.push_back(run_case(device, kernel, "edge pairs, antipode rounding 1e-2", Law::InverseSquare, edge, round_on));
   rows.push_back(run_case(device, kernel, "edge pairs, no rounding", Law::InverseSquare, edge, round_off));
-  for (Law law : {Law::Cosine, Law::CosineAll, Law::Chord})
-    rows.push_back(run_case(device, kernel, "edge pairs", law, edge, defaults));
+  for (const LawInfo& l : kLaws)
+    if (l.law != Law::InverseSquare) rows.push_back(run_case(device, kernel, "edge pairs", l.law, edge, defaults));
   // N = 2, exactly antipodal: both sums are 0 (the safe length's m == 0), nothing moves;
   // N < 16 turns the rounding on (radius (qs dt)^2).
   const Points pair = {as_float(random[0]), -as_float(random[0])};
@@ -283,7 +249,7 @@ std::vector<AgreementRow> check_agreement(const Device& device, const NativeKern
   // are clamped too.
   SimParams strong = defaults;
   strong.qs = 1e6;
-  for (Law law : laws) rows.push_back(run_case(device, kernel, "qs = 1e6 (capped)", law, edge, strong));
+  for (const LawInfo& l : kLaws) rows.push_back(run_case(device, kernel, "qs = 1e6 (capped)", l.law, edge, strong));
   return rows;
 }
 

@@ -2,7 +2,7 @@
 // Does the native loop (native_kernel.cpp) compute what the shaders compute? Runs both on
 // starts built to reach every branch of accel.comp and move.comp (pairs with |c|^2 <= MIN_S2,
 // exact and near antipodes with and without the antipode rounding, a zero total, the |a| cap
-// and the move and velocity clamps, all four laws) and compares every float32 of the
+// and the move and velocity clamps, every law of kLaws) and compares every float32 of the
 // accelerations and positions, bit for bit.
 #include <cstdint>
 #include <string>

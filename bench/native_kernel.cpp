@@ -5,7 +5,9 @@
 //
 // The arithmetic is shaders/accel.comp's and shaders/move.comp's, operation for operation,
 // in float32, with no fused multiply-add (the project builds with -ffp-contract=off and
-// lavapipe does not fuse either):
+// lavapipe does not fuse either). The pair weight is the shader's own function
+// (law_weight_over_sin in shaders/sim_float.h); the push values come from sim_push(), as the
+// device's do. In short:
 //   dv = x_j - x_i, c = cross(dv, x_i), s2 = dot(c, c), s = sqrt(s2), cos = dot(x_i, x_j);
 //   inverse square: theta = own atan2 (A&S 4.4.49), no floor; s_far = max(s, -cos * antipode)
 //     when the antipode rounding is on (ROUND_ANTIPODE), else s; w/s = 1 / (theta * theta * s_far);
@@ -20,6 +22,7 @@
 #include <cstdint>
 
 #include "native_kernel.h"
+#include "shaders/sim_float.h"
 
 #ifndef SBN_VARIANT
 #error "define SBN_VARIANT, SBN_VARIANT_NAME and SBN_VARIANT_FLAGS"
@@ -28,56 +31,28 @@
 namespace sbn::bench {
 namespace {
 
-constexpr uint32_t kBlock = 32;            // accel.comp's BLOCK
-constexpr float kMinS2 = float(kMinSin2);  // accel.comp's MIN_S2
+namespace si = sim_interface;
+
+constexpr uint32_t kBlock = si::BLOCK;
 #ifndef SBN_TILE
 #define SBN_TILE 32
 #endif
 constexpr int kTile = SBN_TILE;  // targets per tile (SIMD lanes x unroll)
 
-inline float fmin_(float a, float b) { return b < a ? b : a; }  // GLSL min(a, b)
-inline float fmax_(float a, float b) { return a < b ? b : a; }  // GLSL max(a, b)
-inline float fabs_(float a) { return __builtin_fabsf(a); }
+using si::max;
 inline float fsqrt_(float a) { return __builtin_sqrtf(a); }
+inline float fabs_(float a) { return __builtin_fabsf(a); }
 inline uint32_t umin_(uint32_t a, uint32_t b) { return b < a ? b : a; }
 
-// accel.comp's angle_between: atan2(s, c) for s >= 0.
-inline float angle_between(float s, float c) {
-  float ac = fabs_(c);
-  float t = fmin_(s, ac) / fmax_(s, ac);
-  float t2 = t * t;
-  float p =
-      t * (1.0f + t2 * (-0.3333314528f +
-                        t2 * (0.1999355085f +
-                              t2 * (-0.1420889944f +
-                                    t2 * (0.1065626393f +
-                                          t2 * (-0.0752896400f +
-                                                t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
-  float r = s > ac ? 1.5707963268f - p : p;
-  return c < 0.0f ? 3.1415926536f - r : r;
-}
-
-// accel.comp's weight_over_sin; ROUND is ROUND_ANTIPODE (inverse square only).
-template <uint32_t LAW, bool ROUND>
+// accel.comp's weight_over_sin: the shader's own function (shaders/sim_float.h) at a fixed
+// law and SPEC_ROUND_ANTIPODE, so each instantiation folds to one law's branch.
+template <Law LAW, bool ROUND>
 inline float weight_over_sin(float s2, float cosv, float chord2, float antipode) {
-  float s = fsqrt_(s2);
-  float w_over_s;
-  if constexpr (LAW == 0u) {
-    float theta = angle_between(s, cosv);
-    float s_far = ROUND ? fmax_(s, -cosv * antipode) : s;
-    w_over_s = 1.0f / (theta * theta * s_far);
-  } else if constexpr (LAW == 1u) {
-    w_over_s = fmax_(cosv, 0.0f) / s;
-  } else if constexpr (LAW == 3u) {
-    w_over_s = 1.0f / fsqrt_(chord2);  // inversesqrt: on lavapipe exactly 1 / sqrt
-  } else {
-    w_over_s = cosv / s;
-  }
-  return s2 > kMinS2 ? w_over_s : 0.0f;
+  return si::law_weight_over_sin(uint32_t(LAW), ROUND, s2, cosv, chord2, antipode);
 }
 
 // Targets i0 .. i0 + kTile - 1 (clamped to n - 1 like the shader, stored only when < n).
-template <uint32_t LAW, bool ROUND>
+template <Law LAW, bool ROUND>
 void accel_tile(const float* __restrict x, const float* __restrict y, const float* __restrict z, uint32_t n,
                 uint32_t i0, float qs2, float cap, float antipode, float* __restrict ax, float* __restrict ay,
                 float* __restrict az) {
@@ -106,7 +81,7 @@ void accel_tile(const float* __restrict x, const float* __restrict y, const floa
         const float ccz = dx * yi[t] - dy * xi[t];
         const float s2 = ccx * ccx + ccy * ccy + ccz * ccz;
         const float cosv = xi[t] * xj + yi[t] * yj + zi[t] * zj;
-        const float chord2 = LAW == 3u ? dx * dx + dy * dy + dz * dz : 1.0f;
+        const float chord2 = LAW == Law::Chord ? dx * dx + dy * dy + dz * dz : 1.0f;
         const float w = weight_over_sin<LAW, ROUND>(s2, cosv, chord2, antipode);
         px[t] += ccx * w;
         py[t] += ccy * w;
@@ -131,7 +106,7 @@ void accel_tile(const float* __restrict x, const float* __restrict y, const floa
     uint32_t i = i0 + uint32_t(t);
     if (i >= n) break;
     // No overflow in the squares, as the shader.
-    float m = fmax_(fmax_(fabs_(tx[t]), fabs_(ty[t])), fabs_(tz[t]));
+    float m = max(max(fabs_(tx[t]), fabs_(ty[t])), fabs_(tz[t]));
     float len = 0.0f;
     if (m > 0.0f) {
       float ux = tx[t] / m, uy = ty[t] / m, uz = tz[t] / m;
@@ -144,28 +119,31 @@ void accel_tile(const float* __restrict x, const float* __restrict y, const floa
   }
 }
 
-template <uint32_t LAW, bool ROUND = false>
+template <Law LAW, bool ROUND = false>
 void accelerate_law(const NativeState& s, float* ax, float* ay, float* az) {
-  const long tiles = long((s.n + kTile - 1) / kTile);
+  const uint32_t n = s.pc.n;
+  const long tiles = long((n + kTile - 1) / kTile);
   // Dynamic: like lavapipe handing workgroups to its threads, and robust when another
   // process takes a core for a while (a static split then waits for the slow thread).
 #pragma omp parallel for schedule(dynamic, 1)
   for (long k = 0; k < tiles; ++k)
-    accel_tile<LAW, ROUND>(s.x.data(), s.y.data(), s.z.data(), s.n, uint32_t(k) * kTile, s.qs2, s.cap, s.antipode, ax,
-                           ay, az);
+    accel_tile<LAW, ROUND>(s.x.data(), s.y.data(), s.z.data(), n, uint32_t(k) * kTile, s.pc.qs2, s.pc.accel_cap,
+                           s.pc.antipode, ax, ay, az);
 }
 
+// One case per Law and no default: -Werror=switch (bench/CMakeLists.txt) makes a missing one
+// a compile error.
 void accelerate(const NativeState& s, float* ax, float* ay, float* az) {
   switch (s.law) {
-    case 0:
-      if (s.antipode > 0.0f)
-        accelerate_law<0, true>(s, ax, ay, az);
+    case Law::InverseSquare:
+      if (s.round_antipode)
+        accelerate_law<Law::InverseSquare, true>(s, ax, ay, az);
       else
-        accelerate_law<0>(s, ax, ay, az);
+        accelerate_law<Law::InverseSquare>(s, ax, ay, az);
       break;
-    case 1: accelerate_law<1>(s, ax, ay, az); break;
-    case 3: accelerate_law<3>(s, ax, ay, az); break;
-    default: accelerate_law<2>(s, ax, ay, az); break;
+    case Law::Cosine: accelerate_law<Law::Cosine>(s, ax, ay, az); break;
+    case Law::CosineAll: accelerate_law<Law::CosineAll>(s, ax, ay, az); break;
+    case Law::Chord: accelerate_law<Law::Chord>(s, ax, ay, az); break;
   }
 }
 
@@ -190,8 +168,8 @@ inline void rotate_by_axis(float& x, float& y, float& z, float dx, float dy, flo
 }
 
 float iterate(NativeState& s) {
-  const long n = long(s.n);
-  const float dt = s.dt, max_step = s.max_step, h = 0.5f * dt * dt;
+  const long n = long(s.pc.n);
+  const float dt = s.pc.dt, max_step = s.pc.max_step, h = 0.5f * dt * dt;
   float largest = 0.0f;
   // Step 1 (move.comp). The O(N) steps run on one thread (vectorised): at these N they cost
   // less than another fork-join would.
@@ -207,7 +185,7 @@ float iterate(NativeState& s) {
       len = max_step;
     }
     rotate_by_axis(s.x[i], s.y[i], s.z[i], dx, dy, dz, len);
-    largest = fmax_(largest, len);
+    largest = max(largest, len);
   }
   // Step 2 (accel.comp, all pairs).
   accelerate(s, s.nx.data(), s.ny.data(), s.nz.data());
@@ -215,9 +193,9 @@ float iterate(NativeState& s) {
   const float half_dt = 0.5f * dt, wmax = max_step / dt;
 #pragma omp simd
   for (long i = 0; i < n; ++i) {
-    float wx = s.damping * s.vx[i] + half_dt * (s.ax[i] + s.nx[i]);
-    float wy = s.damping * s.vy[i] + half_dt * (s.ay[i] + s.ny[i]);
-    float wz = s.damping * s.vz[i] + half_dt * (s.az[i] + s.nz[i]);
+    float wx = s.pc.damping * s.vx[i] + half_dt * (s.ax[i] + s.nx[i]);
+    float wy = s.pc.damping * s.vy[i] + half_dt * (s.ay[i] + s.ny[i]);
+    float wz = s.pc.damping * s.vz[i] + half_dt * (s.az[i] + s.nz[i]);
     float len = fsqrt_(wx * wx + wy * wy + wz * wz);
     if (len > wmax) {
       float f = wmax / len;

@@ -6,16 +6,16 @@
 #include <cstdint>
 #include <vector>
 
+#include "sets/point_set.h"
+#include "shaders/sim_interface.h"
 #include "simulation/params.h"
 
 namespace sbn::bench {
 
 struct NativeState {
-  uint32_t n = 0;
-  uint32_t law = 0;  // sbn::Law value: 0 inverse square, 1 cosine (hemisphere), 2 cosine (all), 3 chord
-  float dt = 0, max_step = 0, damping = 0, qs2 = 0;
-  float cap = 0;       // |a| cap (the shader's pc.accel_cap)
-  float antipode = 0;  // inverse square: the antipode rounding's radius (pc.antipode); 0 = off
+  Law law = Law::InverseSquare;
+  bool round_antipode = false;  // accel.comp's SPEC_ROUND_ANTIPODE (rounds_antipode())
+  sim_interface::SimPush pc{};  // the push block the device gets (sim_push()); pc.n particles
   std::vector<float> x, y, z, vx, vy, vz, ax, ay, az;
   // Scratch for the new accelerations.
   std::vector<float> nx, ny, nz;
@@ -40,11 +40,12 @@ extern const NativeKernel kNativeWidth512;  // -march=native -mprefer-vector-wid
 // kNativeMarchNative (docs/speed.md).
 extern const NativeKernel kNativeAvx2;
 
-// Sets up the state from float positions (velocities 0) and computes the initial accelerations.
-void native_init(NativeState& s, const NativeKernel& k, const std::vector<float>& xyz, uint32_t law, float dt,
-                 float max_step, float damping, float qs2, float cap, float antipode);
-// The same with the float32 values GpuSimulation gives the shaders for these parameters,
-// charge and antipode radius (GpuSimulation::qs(), antipode()).
+// x, y, z of each point, rounded to float: the layout native_init() reads.
+std::vector<float> to_float_xyz(const Points& p);
+
+// Sets up the state from float positions (velocities 0) with the push block and
+// specialization GpuSimulation gives the shaders for these parameters, charge and antipode
+// radius (GpuSimulation::qs(), antipode()), and computes the initial accelerations.
 void native_init(NativeState& s, const NativeKernel& k, const std::vector<float>& xyz, const SimParams& p, double qs,
                  double antipode);
 

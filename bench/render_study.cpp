@@ -20,13 +20,19 @@
 #include "render/renderer.h"
 #include "render/ssim.h"
 #include "render/variants.h"
+#include "sets/named_sets.h"
 
 namespace {
 
-const char* kHelp =
+// sbn and every rendered set of src/sets/named_sets.def.
+std::string default_sets() { return "sbn," + sbn::joined(sbn::rendered_set_methods(), ","); }
+
+const std::string kHelp =
     "usage: sbn-render-study --scene S --env A.exr,B.exr,... --out results.csv [options]\n"
     "\n"
-    "  --sets A,B,...            default sbn,fibonacci,hammersley,sobol,lp,random\n"
+    "  --sets A,B,...            default " +
+    default_sets() +
+    "\n"
     "  --sizes 16,32,...         default 16,32,64,128,256 (each must be built: sbn-render --list-tables)\n"
     "  --rotations R             global rotations and per-pixel seeds per case (default 16)\n"
     "  --width W --height H      default 64 x 64\n"
@@ -54,10 +60,10 @@ int study(int argc, char** argv) {
   std::set<std::string> flags = {"help"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
-  if (answered_help_or_devices(args, kHelp)) return 0;
+  if (answered_help_or_devices(args, kHelp.c_str())) return 0;
   for (const char* required : {"scene", "env", "out"})
     if (!args.has(required)) throw UsageError(std::string("--") + required + " is required (see --help)");
-  const std::vector<std::string> sets = split_list(args.get("sets", "sbn,fibonacci,hammersley,sobol,lp,random"));
+  const std::vector<std::string> sets = split_list(args.get("sets", default_sets()));
   const std::vector<uint32_t> sizes = args.integer_list("sizes", "16,32,64,128,256", 1, 1u << 20);
   // (variant, directions): a progressive set's one table serves every size as a prefix.
   std::vector<std::pair<const TableVariant*, uint32_t>> variants;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The rendering statistics of issue 10 in one command: scenes x environments x point sets x
+# The rendering statistics in one command: scenes x environments x point sets x
 # N x random rotations, each image against the environment-quadrature reference, then the
 # report (bench/render_study_report.py) into docs/rendering-study.md and docs/rendering-study/.
 #
@@ -26,7 +26,8 @@ grid=${GRID:-full}
 res=${RES:-64}
 rotations=${ROTATIONS:-16}
 sizes=${SIZES:-16,32,64,128,256}
-sets=${SETS:-sbn,fibonacci,hammersley,sobol,lp,random}
+# SETS: default sbn and every rendered set of src/sets/named_sets.def (sbn-render-study's own default).
+sets=${SETS:-}
 refdirs=${REFERENCE_DIRECTIONS:-$([ "$grid" = reduced ] && echo 8192 || echo 16384)}
 study=$build/bench/sbn-render-study
 sky=$build/src/sbn-sky
@@ -84,7 +85,7 @@ if [ "${KEEP:-0}" != 1 ]; then
     scene=${job%%|*}
     echo "render_study: $(basename "$scene") ($(( $(date +%s) - start )) s)"
     nice -n 10 "$study" --scene "$scene" --env "${job#*|}" --out "$csv" --width "$res" --height "$res" \
-      --rotations "$rotations" --sizes "$sizes" --sets "$sets" --reference-directions "$refdirs"
+      --rotations "$rotations" --sizes "$sizes" ${sets:+--sets "$sets"} --reference-directions "$refdirs"
   done
 fi
 elapsed=$(( $(date +%s) - start ))

@@ -31,13 +31,30 @@ using namespace sbn;
 using namespace sbn::bench;
 using Clock = std::chrono::steady_clock;
 
-const char* kHelp =
+// The laws the time tables cover: kLaws' rows marked `timed`.
+std::vector<Law> timed_laws() {
+  std::vector<Law> out;
+  for (const LawInfo& l : kLaws)
+    if (l.timed) out.push_back(l.law);
+  return out;
+}
+
+std::string timed_law_names() {
+  std::string out;
+  std::vector<Law> laws = timed_laws();
+  for (size_t k = 0; k < laws.size(); ++k)
+    out += (k == 0 ? "" : k + 1 == laws.size() ? " and " : ", ") + std::string(law_name(laws[k]));
+  return out;
+}
+
+const std::string kHelp =
     "usage: sbn-speed [options]\n"
     "\n"
     "Times one simulation iteration (move + all-pairs acceleration + velocity update) on the\n"
     "Vulkan device (GpuSimulation, timestamp queries) and in a native C++ loop of the same\n"
-    "float32 arithmetic (SoA, omp simd over targets, OpenMP over all cores), for the\n"
-    "inverse-square and cosine laws, then the cost curve of the default law over N. First\n"
+    "float32 arithmetic (SoA, omp simd over targets, OpenMP over all cores), for the\n" +
+    timed_law_names() +
+    " laws, then the cost curve of the default law over N. First\n"
     "checks the native loop against the device bit for bit, on starts that reach every\n"
     "branch of the shaders; exits 1 if any float differs.\n"
     "\n"
@@ -76,16 +93,6 @@ struct Row {
 std::vector<uint32_t> parse_sizes(const Args& args, const char* option, const char* fallback) {
   if (args.get(option, fallback) == "none") return {};
   return args.integer_list(option, fallback, 2, 1u << 20);
-}
-
-std::vector<float> to_float_xyz(const Points& p) {
-  std::vector<float> v(3 * p.size());
-  for (size_t i = 0; i < p.size(); ++i) {
-    v[3 * i] = float(p[i].x);
-    v[3 * i + 1] = float(p[i].y);
-    v[3 * i + 2] = float(p[i].z);
-  }
-  return v;
 }
 
 SimParams params_for(Law law) {
@@ -258,7 +265,7 @@ int speed(int argc, char** argv) {
   std::set<std::string> flags = {"help", "native-variants", "verbose"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
-  if (answered_help_or_devices(args, kHelp)) return 0;
+  if (answered_help_or_devices(args, kHelp.c_str())) return 0;
   std::vector<uint32_t> sizes = parse_sizes(args, "sizes", "1024,4096,16384");
   std::vector<uint32_t> curve = parse_sizes(args, "curve", "256,512,1024,2048,4096,8192,16384");
   int reps = int(args.integer("reps", 5, 1, 1000));
@@ -361,7 +368,7 @@ int speed(int argc, char** argv) {
 
   emit("## Against the double twin (N = 1024, initial accelerations, max |a - a_ref| / max |a_ref|)\n\n");
   emit(std::string("| law | native vs twin | ") + vname + " vs twin | native vs " + vname + " |\n|---|---|---|---|\n");
-  for (Law law : {Law::InverseSquare, Law::Cosine}) {
+  for (Law law : timed_laws()) {
     TwinCheck c = twin_check(device, 1024, law);
     agree = agree && c.native_vs_twin < 1e-5;
     emit("| " + std::string(law_name(law)) + " | " + fmt("%.2g", c.native_vs_twin) + " | " +
@@ -382,7 +389,7 @@ int speed(int argc, char** argv) {
   }
   emit(head + "\n" + rule + "\n");
   for (uint32_t n : sizes)
-    for (Law law : {Law::InverseSquare, Law::Cosine}) {
+    for (Law law : timed_laws()) {
       Row r = measure(device, n, law, reps, target_s, variants, true);
       double g = r.gpu.median(), c = r.native.median();
       std::string line = "| " + std::to_string(n) + " | " + std::string(law_name(law)) + " | " + fmt("%.3f", g) +

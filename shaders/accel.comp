@@ -16,42 +16,12 @@ layout(constant_id = SPEC_SUMMATION) const uint SUMMATION = SUMMATION_BLOCKED_KA
 layout(constant_id = SPEC_ROUND_ANTIPODE) const uint ROUND_ANTIPODE = 0u;
 // MAX_TARGETS, BLOCK and MIN_S2: sim_interface.h.
 
-// theta = atan2(s, c) for s >= 0, without the device's atan2 (lavapipe's is off by up to
-// ~350 ULP): reduce to [0, 1] and use the degree-17 odd polynomial of Abramowitz & Stegun
-// 4.4.49 (|error| <= 2e-8).
-float angle_between(float s, float c) {
-  float ac = abs(c);
-  float t = min(s, ac) / max(s, ac);
-  float t2 = t * t;
-  float p = t * (1.0 + t2 * (-0.3333314528 + t2 * (0.1999355085 + t2 * (-0.1420889944 + t2 * (0.1065626393 +
-            t2 * (-0.0752896400 + t2 * (0.0429096138 + t2 * (-0.0161657367 + t2 * 0.0028662257))))))));
-  float r = s > ac ? 1.5707963268 - p : p;
-  return c < 0.0 ? 3.1415926536 - r : r;
-}
+// angle_between (the atan2 without the device's) and law_weight_over_sin (one branch per
+// LAW_*): sim_float.h, which the native transcriptions include too.
+#include "sim_float.h"
 
-// Weight over |x_j x x_i| for one pair; 0 where the cross product (almost) vanishes (self,
-// coincident, antipodal: no defined axis). One sqrt and (inverse square) two divisions:
-// on lavapipe inversesqrt is itself a sqrt and a division.
 float weight_over_sin(float s2, float cosv, float chord2) {
-  float s = sqrt(s2);
-  float w_over_s;
-  if (LAW == LAW_INVERSE_SQUARE) {
-    float theta = angle_between(s, cosv);
-    // Near the antipode the axis flips while 1/theta^2 stays 1/pi^2: the potential has a
-    // kink there. Dividing by max(s, -cos * radius) instead of s scales the weight by
-    // s / radius within the radius of the antipode, and changes nothing elsewhere.
-    float s_far = ROUND_ANTIPODE != 0u ? max(s, -cosv * pc.antipode) : s;
-    w_over_s = 1.0 / (theta * theta * s_far);
-  } else if (LAW == LAW_COSINE) {
-    w_over_s = max(cosv, 0.0) / s;
-  } else if (LAW == LAW_CHORD) {
-    // eq. 4's pair term |x_i - x_j| pushes x_i along (x_i - x_j) / |x_i - x_j|, whose axis is
-    // c / |x_j - x_i|. The chord comes from the exact difference, not from 2 - 2 cos.
-    w_over_s = inversesqrt(chord2);
-  } else {
-    w_over_s = cosv / s;
-  }
-  return s2 > MIN_S2 ? w_over_s : 0.0;
+  return law_weight_over_sin(LAW, ROUND_ANTIPODE != 0u, s2, cosv, chord2, pc.antipode);
 }
 
 void main() {

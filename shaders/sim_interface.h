@@ -10,6 +10,8 @@
 #include <cstdint>
 namespace sbn::sim_interface {
 using uint = uint32_t;
+// This language switch is repeated in render_interface.h, deliberately: each interface
+// header stands alone, so a consumer copies one file.
 #define SBN_SHADER_CONST inline constexpr
 #define SBN_PUSH_BLOCK(Type) struct Type
 #define SBN_PUSH_INSTANCE(name)
@@ -39,6 +41,8 @@ SBN_SHADER_CONST uint LAW_INVERSE_SQUARE = 0u;
 SBN_SHADER_CONST uint LAW_COSINE = 1u;      // near hemisphere only
 SBN_SHADER_CONST uint LAW_COSINE_ALL = 2u;
 SBN_SHADER_CONST uint LAW_CHORD = 3u;       // the gradient of eq. 4
+// Ids 0..LAW_COUNT-1 are laws; sbn::kLaws (src/simulation/laws.h) has one row per id.
+SBN_SHADER_CONST uint LAW_COUNT = 4u;
 
 SBN_SHADER_CONST uint SUMMATION_BLOCKED_KAHAN = 0u;  // BLOCK-term partial sums, Kahan outer sum
 SBN_SHADER_CONST uint SUMMATION_PLAIN = 1u;          // one running sum over j

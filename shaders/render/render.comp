@@ -26,10 +26,11 @@ layout(constant_id = SPEC_WEIGHTED) const bool WEIGHTED = false;  // directions 
 layout(constant_id = SPEC_SAMPLE_COUNT) const uint SAMPLE_COUNT = 0u;
 
 layout(std430, binding = BINDING_PIXELS) buffer Pixels { vec4 pixels[]; };        // rgb accumulates; a = 1 on a hit
-layout(std430, binding = BINDING_NODES) readonly buffer Nodes { vec4 nodes[]; };  // 2 per BVH node
-layout(std430, binding = BINDING_TRIS) readonly buffer Tris { vec4 tris[]; };    // v0 (w: material), e1, e2
-layout(std430, binding = BINDING_ATTRS) readonly buffer Attrs { vec4 attrs[]; };  // n0+u0, n1+v0, n2+u1, (v1, u2, v2, 0)
-layout(std430, binding = BINDING_MATERIALS) readonly buffer Materials { vec4 materials[]; };  // colour; (offset, w, h, TEXTURE_*)
+// The scene's records: render_interface.h.
+layout(std430, binding = BINDING_NODES) readonly buffer Nodes { BvhNodeRecord nodes[]; };
+layout(std430, binding = BINDING_TRIS) readonly buffer Tris { TriangleRecord tris[]; };
+layout(std430, binding = BINDING_ATTRS) readonly buffer Attrs { TriangleAttributes attrs[]; };
+layout(std430, binding = BINDING_MATERIALS) readonly buffer Materials { MaterialRecord materials[]; };
 layout(std430, binding = BINDING_TEXELS) readonly buffer Texels { uint texels[]; };        // RGBA8, sRGB
 layout(std430, binding = BINDING_ENV) readonly buffer Env { vec4 env_texels[]; };       // linear RGB, top row first
 #if RT_IN_BUFFER
@@ -50,7 +51,7 @@ vec3 env(vec3 d) { return env_lookup(d, pc.env_width, pc.env_height) * pc.env_in
 
 // Slab test; returns the entry distance or -1 when the box is missed within [0, t_max].
 float box_entry(uint node, vec3 o, vec3 inv, float t_max) {
-  vec3 a = (nodes[2u * node].xyz - o) * inv, b = (nodes[2u * node + 1u].xyz - o) * inv;
+  vec3 a = (nodes[node].lo - o) * inv, b = (nodes[node].hi - o) * inv;
   vec3 lo = min(a, b), hi = max(a, b);
   float enter = max(max(lo.x, lo.y), max(lo.z, 0.0));
   float leave = min(min(hi.x, hi.y), min(hi.z, t_max));
@@ -59,7 +60,7 @@ float box_entry(uint node, vec3 o, vec3 inv, float t_max) {
 
 // Moller-Trumbore, both faces. Returns t in (t_min, t_max) or -1; barycentrics in bc.
 float triangle_hit(uint tri, vec3 o, vec3 d, float t_min, float t_max, out vec2 bc) {
-  vec3 p0 = tris[3u * tri].xyz, e1 = tris[3u * tri + 1u].xyz, e2 = tris[3u * tri + 2u].xyz;
+  vec3 p0 = tris[tri].v0, e1 = tris[tri].e1, e2 = tris[tri].e2;
   vec3 pv = cross(d, e2);
   float det = dot(e1, pv);
   bc = vec2(0.0);
@@ -92,7 +93,7 @@ uint closest_hit(vec3 o, vec3 d, float t_max, out float t_hit, out vec2 bc_hit, 
   if (box_entry(0u, o, inv, t_hit) < 0.0) return kNone;
   while (true) {
     ++iterations;
-    uint index = floatBitsToUint(nodes[2u * node].w), count = floatBitsToUint(nodes[2u * node + 1u].w);
+    uint index = nodes[node].index, count = nodes[node].count;
     bool descend = false;
     if (count > 0u) {
       for (uint k = 0u; k < count; ++k) {
@@ -140,7 +141,7 @@ bool occluded(vec3 o, vec3 d, inout uint iterations) {
   if (box_entry(0u, o, inv, far) < 0.0) return false;
   while (true) {
     ++iterations;
-    uint index = floatBitsToUint(nodes[2u * node].w), count = floatBitsToUint(nodes[2u * node + 1u].w);
+    uint index = nodes[node].index, count = nodes[node].count;
     if (count > 0u) {
       for (uint k = 0u; k < count; ++k) {
         ++iterations;
@@ -209,25 +210,24 @@ void main() {
     if (first) L = env(dir);  // the background, added once
   } else {
     alpha = 1.0;
-    vec4 v0 = tris[3u * tri];
-    vec3 e1 = tris[3u * tri + 1u].xyz, e2 = tris[3u * tri + 2u].xyz;
-    vec3 p = v0.xyz + bc.x * e1 + bc.y * e2;
+    vec3 v0 = tris[tri].v0, e1 = tris[tri].e1, e2 = tris[tri].e2;
+    vec3 p = v0 + bc.x * e1 + bc.y * e2;
     vec3 ng = normalize(cross(e1, e2));
-    vec4 a0 = attrs[4u * tri], a1 = attrs[4u * tri + 1u], a2 = attrs[4u * tri + 2u], a3 = attrs[4u * tri + 3u];
+    TriangleAttributes a = attrs[tri];
     float b0 = 1.0 - bc.x - bc.y;
-    vec3 n = normalize(b0 * a0.xyz + bc.x * a1.xyz + bc.y * a2.xyz);
+    vec3 n = normalize(b0 * a.n0 + bc.x * a.n1 + bc.y * a.n2);
     const bool back = dot(ng, dir) > 0.0;
     if (back) {  // the back side: both normals face the viewer
       ng = -ng;
       n = -n;
     }
     const bool trace = FRONT_OCCLUSION || back;
-    uint material = floatBitsToUint(v0.w);
-    vec3 albedo = materials[2u * material].rgb;
+    uint material = tris[tri].material;
+    vec3 albedo = materials[material].base_color.rgb;
     if (TEXTURES) {
-      uvec4 tex = floatBitsToUint(materials[2u * material + 1u]);
+      uvec4 tex = materials[material].tex;
       if ((tex.w & TEXTURE_PRESENT) != 0u) {
-        vec2 uv = b0 * vec2(a0.w, a1.w) + bc.x * vec2(a2.w, a3.x) + bc.y * a3.yz;
+        vec2 uv = b0 * vec2(a.u0, a.v0) + bc.x * vec2(a.u1, a.v1) + bc.y * vec2(a.u2, a.v2);
         albedo *= texture_colour(tex, uv);
         fetches = 1u;
       }

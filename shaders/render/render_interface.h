@@ -13,6 +13,7 @@ namespace sbn::render_interface {
 using uint = uint32_t;
 using vec3 = glm::vec3;
 using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
 #define SBN_SHADER_CONST inline constexpr
 #define SBN_PUSH_BLOCK(Type) struct Type
 #define SBN_PUSH_INSTANCE(name)
@@ -54,6 +55,47 @@ SBN_SHADER_CONST uint FLAG_GLOBAL_ROTATION = 2u;  // with ROTATE: one rotation f
 SBN_SHADER_CONST uint TEXTURE_PRESENT = 1u;
 SBN_SHADER_CONST uint TEXTURE_CLAMP_S = 2u;  // clamp in u (else repeat)
 SBN_SHADER_CONST uint TEXTURE_CLAMP_T = 4u;  // clamp in v (else repeat)
+
+// The records of the scene's storage buffers, std430 (a vec3 and a scalar share 16 bytes;
+// renderer.cpp static_asserts the same sizes and offsets). Triangles and their attributes
+// are in BVH leaf order.
+// BINDING_NODES: one BVH node (render/bvh.h's BvhNode): the box; an interior node's right
+// child (its left child follows it) or a leaf's first triangle; a leaf's triangle count
+// (0: interior).
+struct BvhNodeRecord {
+  vec3 lo;
+  uint index;
+  vec3 hi;
+  uint count;
+};
+// BINDING_TRIS: corner 0 and the material; the edges from corner 0 to corners 1 and 2.
+struct TriangleRecord {
+  vec3 v0;
+  uint material;
+  vec3 e1;
+  float pad1;
+  vec3 e2;
+  float pad2;
+};
+// BINDING_ATTRS: the corners' normals and texture coordinates (u, v).
+struct TriangleAttributes {
+  vec3 n0;
+  float u0;
+  vec3 n1;
+  float v0;
+  vec3 n2;
+  float u1;
+  float v1;
+  float u2;
+  float v2;
+  float pad;
+};
+// BINDING_MATERIALS: the base colour (rgba) and the texture word (texel offset into
+// BINDING_TEXELS, width, height, TEXTURE_* bits; all 0 without a texture).
+struct MaterialRecord {
+  vec4 base_color;
+  uvec4 tex;
+};
 
 SBN_PUSH_BLOCK(RenderPush) {
   vec3 eye;             // camera position

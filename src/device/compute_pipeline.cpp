@@ -76,17 +76,23 @@ ComputePipeline::ComputePipeline(const Device& device, const uint32_t* spirv, si
   VK_CHECK(vkAllocateDescriptorSets(dev, &ainfo, &set_));
 }
 
-void ComputePipeline::bind(std::initializer_list<const Buffer*> buffers) {
-  if (buffers.size() != buffer_count_) throw std::logic_error("ComputePipeline::bind: wrong buffer count");
+void ComputePipeline::bind(std::initializer_list<BufferBinding> bindings) {
+  std::vector<const Buffer*> by_binding(buffer_count_, nullptr);
+  for (const BufferBinding& b : bindings) {
+    if (b.binding >= buffer_count_ || by_binding[b.binding] || !b.buffer)
+      throw std::logic_error("ComputePipeline::bind: binding " + std::to_string(b.binding) +
+                             " is out of range, given twice or without a buffer");
+    by_binding[b.binding] = b.buffer;
+  }
   std::vector<VkDescriptorBufferInfo> infos;
   std::vector<VkWriteDescriptorSet> writes;
-  infos.reserve(buffers.size());
-  uint32_t i = 0;
-  for (const Buffer* b : buffers) {
-    infos.push_back({b->handle(), 0, VK_WHOLE_SIZE});
+  infos.reserve(buffer_count_);
+  for (uint32_t i = 0; i < buffer_count_; ++i) {
+    if (!by_binding[i]) throw std::logic_error("ComputePipeline::bind: binding " + std::to_string(i) + " is missing");
+    infos.push_back({by_binding[i]->handle(), 0, VK_WHOLE_SIZE});
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set_;
-    w.dstBinding = i++;
+    w.dstBinding = i;
     w.descriptorCount = 1;
     w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     w.pBufferInfo = &infos.back();

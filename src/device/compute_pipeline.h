@@ -23,6 +23,12 @@ struct SpecConstant {
   auto operator<=>(const SpecConstant&) const = default;
 };
 
+// One storage buffer and the binding it goes to (BINDING_* of the shader's interface header).
+struct BufferBinding {
+  uint32_t binding;
+  const Buffer* buffer;
+};
+
 class ComputePipeline {
  public:
   // Throws std::logic_error when two constants share an id.
@@ -31,8 +37,9 @@ class ComputePipeline {
   ComputePipeline(const ComputePipeline&) = delete;
   ComputePipeline& operator=(const ComputePipeline&) = delete;
 
-  // Points binding i at buffers[i] (whole range).
-  void bind(std::initializer_list<const Buffer*> buffers);
+  // Points each binding at its buffer (whole range). Keyed, not positional: every binding
+  // 0..buffer_count-1 must be named exactly once (std::logic_error otherwise).
+  void bind(std::initializer_list<BufferBinding> bindings);
 
   VkPipeline handle() const { return pipeline_.get(); }
   VkPipelineLayout layout() const { return layout_.get(); }

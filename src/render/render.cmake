@@ -16,7 +16,19 @@ if(NOT SBN_STB_INCLUDE_DIR)
 endif()
 
 set(SBN_RENDER_SIZES "32;64" CACHE STRING "Sample counts sbn-render is built for (one shader per set and size)")
-set(SBN_RENDER_PEERS fibonacci hammersley sobol lp random)
+# The peer sets: the rows of src/sets/named_sets.def whose RENDERED column is 1. Their names
+# become tables here (sbn-render-tables, through generate_named_set in
+# src/sets/named_sets.cpp) and variants below; sbn-render --set resolves a name to its
+# variant in render/variant_lookup.cpp (find_variant).
+set(_named_sets_def ${PROJECT_SOURCE_DIR}/src/sets/named_sets.def)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_named_sets_def})
+file(STRINGS ${_named_sets_def} _set_rows REGEX "^SBN_NAMED_SET\\(")
+set(SBN_RENDER_PEERS)
+foreach(row IN LISTS _set_rows)
+  if(row MATCHES "^SBN_NAMED_SET\\(([a-z0-9_]+), *1,")
+    list(APPEND SBN_RENDER_PEERS ${CMAKE_MATCH_1})
+  endif()
+endforeach()
 set(SBN_RENDER_REFERENCE fibonacci:8192)  # the --reference directions
 set(SBN_RENDER_GEN ${CMAKE_CURRENT_BINARY_DIR}/render)
 set(SBN_RENDER_SHADER_DIR ${PROJECT_SOURCE_DIR}/shaders/render)

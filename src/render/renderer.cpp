@@ -1,7 +1,6 @@
 #include "render/renderer.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -28,12 +27,24 @@ static_assert(offsetof(Push, width) == 64 && offsetof(Push, height) == 68 && off
               offsetof(Push, env_height) == 76 && offsetof(Push, sample_begin) == 80 &&
               offsetof(Push, sample_end) == 84 && offsetof(Push, seed) == 88 && offsetof(Push, flags) == 92);
 
+// The scene records (render_interface.h), std430 on the shader side.
+static_assert(sizeof(ri::BvhNodeRecord) == 32 && offsetof(ri::BvhNodeRecord, index) == 12 &&
+              offsetof(ri::BvhNodeRecord, hi) == 16 && offsetof(ri::BvhNodeRecord, count) == 28);
+static_assert(sizeof(BvhNode) == sizeof(ri::BvhNodeRecord) && offsetof(BvhNode, index) == 12 &&
+              offsetof(BvhNode, hi) == 16 && offsetof(BvhNode, count) == 28);  // uploaded as they are
+static_assert(sizeof(ri::TriangleRecord) == 48 && offsetof(ri::TriangleRecord, material) == 12 &&
+              offsetof(ri::TriangleRecord, e1) == 16 && offsetof(ri::TriangleRecord, e2) == 32);
+static_assert(sizeof(ri::TriangleAttributes) == 64 && offsetof(ri::TriangleAttributes, u0) == 12 &&
+              offsetof(ri::TriangleAttributes, n1) == 16 && offsetof(ri::TriangleAttributes, v0) == 28 &&
+              offsetof(ri::TriangleAttributes, n2) == 32 && offsetof(ri::TriangleAttributes, u1) == 44 &&
+              offsetof(ri::TriangleAttributes, v1) == 48 && offsetof(ri::TriangleAttributes, u2) == 52 &&
+              offsetof(ri::TriangleAttributes, v2) == 56);
+static_assert(sizeof(ri::MaterialRecord) == 32 && offsetof(ri::MaterialRecord, tex) == 16);
+
 constexpr uint32_t kMaxChunk = 64;  // directions per dispatch by default
 // Loop iterations one invocation may run in one dispatch. lavapipe's limit, 65535, counts
 // a SIMD group's iterations (the union of its lanes'), so stay well below it.
 constexpr uint32_t kMaxIterations = 16384;
-
-float as_float(uint32_t u) { return std::bit_cast<float>(u); }
 
 std::unique_ptr<Buffer> upload(const Device& device, const void* data, size_t bytes) {
   auto b = std::make_unique<Buffer>(device, std::max<size_t>(bytes, 16));
@@ -62,32 +73,27 @@ Renderer::Renderer(const Device& device, const Scene& scene, const Image& enviro
 
   buffers_->nodes = upload(device, bvh_.nodes.data(), bvh_.nodes.size() * sizeof(BvhNode));
   const size_t tris = scene_.triangle_count();
-  std::vector<glm::vec4> tri(3 * tris), attr(4 * tris);
+  std::vector<ri::TriangleRecord> tri(tris);
+  std::vector<ri::TriangleAttributes> attr(tris);
   for (size_t i = 0; i < tris; ++i) {
     uint32_t t = bvh_.order[i];
     const glm::vec3* p = &scene_.positions[3 * size_t(t)];
     const glm::vec3* n = &scene_.normals[3 * size_t(t)];
     const glm::vec2* uv = &scene_.uvs[3 * size_t(t)];
     uint32_t mat = std::min<uint32_t>(scene_.material[t], uint32_t(scene_.materials.size() - 1));
-    tri[3 * i] = glm::vec4(p[0], as_float(mat));
-    tri[3 * i + 1] = glm::vec4(p[1] - p[0], 0.0f);
-    tri[3 * i + 2] = glm::vec4(p[2] - p[0], 0.0f);
-    attr[4 * i] = glm::vec4(n[0], uv[0].x);
-    attr[4 * i + 1] = glm::vec4(n[1], uv[0].y);
-    attr[4 * i + 2] = glm::vec4(n[2], uv[1].x);
-    attr[4 * i + 3] = glm::vec4(uv[1].y, uv[2].x, uv[2].y, 0.0f);
+    tri[i] = {p[0], mat, p[1] - p[0], 0.0f, p[2] - p[0], 0.0f};
+    attr[i] = {n[0], uv[0].x, n[1], uv[0].y, n[2], uv[1].x, uv[1].y, uv[2].x, uv[2].y, 0.0f};
   }
-  buffers_->tris = upload(device, tri.data(), tri.size() * sizeof(glm::vec4));
-  buffers_->attrs = upload(device, attr.data(), attr.size() * sizeof(glm::vec4));
+  buffers_->tris = upload(device, tri.data(), tri.size() * sizeof(ri::TriangleRecord));
+  buffers_->attrs = upload(device, attr.data(), attr.size() * sizeof(ri::TriangleAttributes));
 
   std::vector<uint32_t> texels, offsets;
   for (const Texture& t : scene_.textures) {
     offsets.push_back(uint32_t(texels.size()));
     texels.insert(texels.end(), t.rgba8.begin(), t.rgba8.end());
   }
-  std::vector<glm::vec4> mats;
+  std::vector<ri::MaterialRecord> mats;
   for (const Material& m : scene_.materials) {
-    mats.push_back(m.base_color);
     glm::uvec4 tex(0u);
     if (m.texture >= 0 && size_t(m.texture) < scene_.textures.size()) {
       const Texture& t = scene_.textures[size_t(m.texture)];
@@ -96,9 +102,9 @@ Renderer::Renderer(const Device& device, const Scene& scene, const Image& enviro
             offsets[size_t(m.texture)], t.width, t.height,
             ri::TEXTURE_PRESENT | (t.clamp_s ? ri::TEXTURE_CLAMP_S : 0u) | (t.clamp_t ? ri::TEXTURE_CLAMP_T : 0u));
     }
-    mats.push_back(glm::vec4(as_float(tex.x), as_float(tex.y), as_float(tex.z), as_float(tex.w)));
+    mats.push_back({m.base_color, tex});
   }
-  buffers_->materials = upload(device, mats.data(), mats.size() * sizeof(glm::vec4));
+  buffers_->materials = upload(device, mats.data(), mats.size() * sizeof(ri::MaterialRecord));
   buffers_->texels = upload(device, texels.data(), texels.size() * 4);
 }
 
@@ -143,17 +149,11 @@ RenderResult Renderer::render(const Quadrature& q, const RenderOptions& o) {
   return run(any.spirv, any.spirv_bytes, q.size(), *table_buffer, *quadrature, true, o);
 }
 
-RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n, const Buffer& table_buffer,
-                           const Buffer& quadrature, bool weighted, const RenderOptions& o) {
-  if (o.width == 0 || o.height == 0 || o.width > 16384 || o.height > 16384)
-    throw std::invalid_argument("image size must be 1..16384 pixels per side");
-  RenderResult result;
-  const float aspect = float(o.width) / float(o.height);
-  result.camera = o.camera ? *o.camera : default_camera(aspect);
-  result.features = o.features ? *o.features : features();
-  const Features& f = result.features;
+namespace {
 
-  const Camera& c = result.camera;
+// The camera part of the push block: the eye, the unit view direction and the image plane's
+// axes scaled to the field of view.
+void set_camera(Push& push, const Camera& c, float aspect) {
   glm::vec3 fw = glm::normalize(c.forward);
   glm::vec3 right = glm::cross(fw, c.up);
   if (glm::length(right) < 1e-6f)
@@ -161,11 +161,39 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
   right = glm::normalize(right);
   glm::vec3 up = glm::cross(right, fw);
   float th = std::tan(0.5f * c.yfov);
+  push.eye = c.position;
+  push.forward = fw;
+  push.right = glm::vec4(right * th * aspect, 0.0f);
+  push.up = glm::vec4(up * th, 0.0f);
+}
 
+// Sums the per-pixel counters (visibility rays, texture fetches, loop iterations) into the
+// result and refuses a render whose loops came near lavapipe's limit; copies the image out.
+void read_back(const Buffer& out, const Buffer& counts, const RenderOptions& o, uint32_t chunk, RenderResult& result) {
   const size_t pixels = size_t(o.width) * o.height;
-  Buffer out(device_, pixels * 16);
-  Buffer counts(device_, pixels * 16);  // (visibility rays, texture fetches, loop iterations, 0) per pixel
+  const uint32_t* count = counts.as<uint32_t>();
+  uint32_t most = 0;
+  for (size_t i = 0; i < pixels; ++i) {
+    result.visibility_rays += count[4 * i];
+    result.texture_fetches += count[4 * i + 1];
+    most = std::max(most, count[4 * i + 2]);
+  }
+  result.max_loop_iterations = most;
+  if (most > kMaxIterations)
+    throw std::runtime_error("a pixel ran " + std::to_string(most) +
+                             " loop iterations in one dispatch (lavapipe ends loops at 65535 "
+                             "per SIMD group); use fewer samples per dispatch (" +
+                             std::to_string(chunk) + " now)");
+  result.image = Image(o.width, o.height, 3);
+  const float* px = out.as<float>();
+  for (size_t i = 0; i < pixels; ++i)
+    for (int k = 0; k < 3; ++k) result.image.data[3 * i + size_t(k)] = px[4 * i + size_t(k)];
+}
 
+}  // namespace
+
+ComputePipeline& Renderer::pipeline_for(const uint32_t* spirv, size_t spirv_bytes, const Features& f, bool weighted,
+                                        const RenderOptions& o) {
   const std::vector<SpecConstant> spec = {{ri::SPEC_FRONT_OCCLUSION, f.front_occlusion ? 1u : 0u},
                                           {ri::SPEC_TEXTURES, f.textures ? 1u : 0u},
                                           {ri::SPEC_ROTATE, o.rotate ? 1u : 0u},
@@ -175,23 +203,37 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
   auto& cached = pipelines_[{spirv, spec}];
   if (!cached)
     cached = std::make_unique<ComputePipeline>(device_, spirv, spirv_bytes, ri::BINDING_COUNT, sizeof(Push), spec);
-  ComputePipeline& pipeline = *cached;
-  // In binding order: BINDING_PIXELS, _NODES, _TRIS, _ATTRS, _MATERIALS, _TEXELS, _ENV, _TABLE,
-  // _COUNTS, _QUADRATURE.
-  static_assert(ri::BINDING_PIXELS == 0 && ri::BINDING_NODES == 1 && ri::BINDING_TRIS == 2 && ri::BINDING_ATTRS == 3 &&
-                ri::BINDING_MATERIALS == 4 && ri::BINDING_TEXELS == 5 && ri::BINDING_ENV == 6 &&
-                ri::BINDING_TABLE == 7 && ri::BINDING_COUNTS == 8 && ri::BINDING_QUADRATURE == 9 &&
-                ri::BINDING_COUNT == 10);
-  pipeline.bind({&out, buffers_->nodes.get(), buffers_->tris.get(), buffers_->attrs.get(), buffers_->materials.get(),
-                 buffers_->texels.get(), buffers_->env.get(), &table_buffer, &counts, &quadrature});
+  return *cached;
+}
+
+RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n, const Buffer& table_buffer,
+                           const Buffer& quadrature, bool weighted, const RenderOptions& o) {
+  if (o.width == 0 || o.height == 0 || o.width > 16384 || o.height > 16384)
+    throw std::invalid_argument("image size must be 1..16384 pixels per side");
+  RenderResult result;
+  const float aspect = float(o.width) / float(o.height);
+  result.camera = o.camera ? *o.camera : default_camera(aspect);
+  result.features = o.features ? *o.features : features();
+
+  const size_t pixels = size_t(o.width) * o.height;
+  Buffer out(device_, pixels * 16);
+  Buffer counts(device_, pixels * 16);  // (visibility rays, texture fetches, loop iterations, 0) per pixel
+  ComputePipeline& pipeline = pipeline_for(spirv, spirv_bytes, result.features, weighted, o);
+  pipeline.bind({{ri::BINDING_PIXELS, &out},
+                 {ri::BINDING_NODES, buffers_->nodes.get()},
+                 {ri::BINDING_TRIS, buffers_->tris.get()},
+                 {ri::BINDING_ATTRS, buffers_->attrs.get()},
+                 {ri::BINDING_MATERIALS, buffers_->materials.get()},
+                 {ri::BINDING_TEXELS, buffers_->texels.get()},
+                 {ri::BINDING_ENV, buffers_->env.get()},
+                 {ri::BINDING_TABLE, &table_buffer},
+                 {ri::BINDING_COUNTS, &counts},
+                 {ri::BINDING_QUADRATURE, &quadrature}});
 
   Push push{};
-  push.eye = c.position;
+  set_camera(push, result.camera, aspect);
   push.ray_offset = ray_offset_;
-  push.forward = fw;
   push.env_intensity = o.env_intensity;
-  push.right = glm::vec4(right * th * aspect, 0.0f);
-  push.up = glm::vec4(up * th, 0.0f);
   push.width = o.width;
   push.height = o.height;
   push.env_width = env_width_;
@@ -220,23 +262,7 @@ RenderResult Renderer::run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n
     ++result.dispatches;
     if (n == 0) break;
   }
-  const uint32_t* count = counts.as<uint32_t>();
-  uint32_t most = 0;
-  for (size_t i = 0; i < pixels; ++i) {
-    result.visibility_rays += count[4 * i];
-    result.texture_fetches += count[4 * i + 1];
-    most = std::max(most, count[4 * i + 2]);
-  }
-  result.max_loop_iterations = most;
-  if (most > kMaxIterations)
-    throw std::runtime_error("a pixel ran " + std::to_string(most) +
-                             " loop iterations in one dispatch (lavapipe ends loops at 65535 "
-                             "per SIMD group); use fewer samples per dispatch (" +
-                             std::to_string(chunk) + " now)");
-  result.image = Image(o.width, o.height, 3);
-  const float* px = out.as<float>();
-  for (size_t i = 0; i < pixels; ++i)
-    for (int k = 0; k < 3; ++k) result.image.data[3 * i + size_t(k)] = px[4 * i + size_t(k)];
+  read_back(out, counts, o, chunk, result);
   return result;
 }
 

@@ -67,6 +67,9 @@ class Renderer {
   struct Buffers;
   RenderResult run(const uint32_t* spirv, size_t spirv_bytes, uint32_t n, const Buffer& table, const Buffer& quadrature,
                    bool weighted, const RenderOptions& options);
+  // The pipeline of this module and specialization, compiled on first use.
+  ComputePipeline& pipeline_for(const uint32_t* spirv, size_t spirv_bytes, const Features& features, bool weighted,
+                                const RenderOptions& options);
   const Device& device_;
   Scene scene_;
   Bvh bvh_;

@@ -12,7 +12,7 @@ namespace sbn::render {
 
 struct TableVariant {
   const char* name;  // "sbn_0064", "fibonacci_8192", "fibonacci_0032_buffer"
-  const char* set;   // "sbn", "fibonacci", "hammersley", "sobol", "lp", "random"
+  const char* set;   // "sbn", "sbn-progressive", or a rendered set of src/sets/named_sets.def
   uint32_t n;        // directions
   bool in_buffer;    // the shader reads the table from binding 7 (else a const array)
   const float* xyz;  // 3 n floats: the header's points (upload for the buffer path)

@@ -21,7 +21,9 @@ std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs, d
       if (!(s2 > kMinSin2)) continue;  // no usable axis (as in accel.comp)
       double s = std::sqrt(s2);
       double cosv = glm::dot(x[i], x[j]);
-      double w, sd = s;
+      double w = 0.0, sd = s;
+      // One case per Law and no default: -Werror=switch (src/CMakeLists.txt) makes a missing one a
+      // compile error.
       switch (law) {
         case Law::InverseSquare: {
           double theta = std::atan2(s, cosv);
@@ -30,8 +32,8 @@ std::vector<glm::dvec3> cpu_accelerations(const Points& x, Law law, double qs, d
           break;
         }
         case Law::Cosine: w = std::max(cosv, 0.0); break;
+        case Law::CosineAll: w = cosv; break;
         case Law::Chord: w = 1.0, sd = glm::length(x[j] - x[i]); break;
-        default: w = cosv; break;
       }
       sum += c * (w / sd);
     }

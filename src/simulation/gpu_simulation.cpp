@@ -22,12 +22,7 @@ static_assert(offsetof(si::SimPush, dt) == 12 && offsetof(si::SimPush, max_step)
               offsetof(si::SimPush, damping) == 20 && offsetof(si::SimPush, qs2) == 24);
 static_assert(offsetof(si::SimPush, tolerance) == 28 && offsetof(si::SimPush, accel_cap) == 32 &&
               offsetof(si::SimPush, antipode) == 36);
-// The force laws reach accel.comp as their enum values.
-static_assert(uint32_t(Law::InverseSquare) == si::LAW_INVERSE_SQUARE && uint32_t(Law::Cosine) == si::LAW_COSINE &&
-              uint32_t(Law::CosineAll) == si::LAW_COSINE_ALL && uint32_t(Law::Chord) == si::LAW_CHORD);
-// bind() takes the buffers in binding order: positions, velocities, accelerations, steps.
-static_assert(si::BINDING_POSITIONS == 0 && si::BINDING_VELOCITIES == 1 && si::BINDING_ACCELERATIONS == 2 &&
-              si::BINDING_STEPS == 3 && si::BINDING_COUNT == 4);
+// The force laws reach accel.comp as their enum values, which laws.h takes from LAW_*.
 // The CPU twin skips the same pairs as the shader.
 static_assert(float(kMinSin2) == si::MIN_S2);
 
@@ -91,13 +86,16 @@ GpuSimulation::GpuSimulation(const Device& device, RunSetup setup, uint32_t iter
               {si::SPEC_LAW, uint32_t(p_.law)},
               {si::SPEC_TARGETS, targets_},
               {si::SPEC_SUMMATION, uint32_t(summation)},
-              {si::SPEC_ROUND_ANTIPODE, uint32_t(antipode_ > 0.0 && p_.law == Law::InverseSquare)}}),
+              {si::SPEC_ROUND_ANTIPODE, uint32_t(rounds_antipode(p_, antipode_))}}),
       cmd_(device),
       timestamps_(device, 2),
       carried_step_(std::numeric_limits<float>::infinity()),
       start_report_(setup.report) {
-  move_.bind({&pos_, &vel_, &acc_, &steps_});
-  accel_.bind({&pos_, &vel_, &acc_, &steps_});
+  for (ComputePipeline* p : {&move_, &accel_})
+    p->bind({{si::BINDING_POSITIONS, &pos_},
+             {si::BINDING_VELOCITIES, &vel_},
+             {si::BINDING_ACCELERATIONS, &acc_},
+             {si::BINDING_STEPS, &steps_}});
   float* x = pos_.as<float>();
   for (uint32_t i = 0; i < n_; ++i) {
     x[4 * i + 0] = float(setup.start[i].x);
@@ -108,17 +106,23 @@ GpuSimulation::GpuSimulation(const Device& device, RunSetup setup, uint32_t iter
   record_initial();
 }
 
-GpuSimulation::Push GpuSimulation::push(uint32_t slot, uint32_t mode) const {
-  return {.n = n_,
+si::SimPush sim_push(const SimParams& p, uint32_t n, double qs, double antipode, uint32_t slot, uint32_t mode) {
+  return {.n = n,
           .slot = slot,
           .mode = mode,
-          .dt = float(p_.dt),
-          .max_step = float(p_.max_step),
-          .damping = float(p_.damping),
-          .qs2 = float(qs_ * qs_),
-          .tolerance = float(p_.tolerance),
-          .accel_cap = float(std::min(acceleration_cap(p_), 1e30)),
-          .antipode = float(antipode_)};
+          .dt = float(p.dt),
+          .max_step = float(p.max_step),
+          .damping = float(p.damping),
+          .qs2 = float(qs * qs),
+          .tolerance = float(p.tolerance),
+          .accel_cap = float(std::min(acceleration_cap(p), 1e30)),
+          .antipode = float(antipode)};
+}
+
+bool rounds_antipode(const SimParams& p, double antipode) { return antipode > 0.0 && p.law == Law::InverseSquare; }
+
+GpuSimulation::Push GpuSimulation::push(uint32_t slot, uint32_t mode) const {
+  return sim_push(p_, n_, qs_, antipode_, slot, mode);
 }
 
 uint32_t GpuSimulation::move_groups() const { return (n_ + move_local_ - 1) / move_local_; }

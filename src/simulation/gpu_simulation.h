@@ -30,6 +30,13 @@ enum class Summation : uint32_t {
 // throws std::logic_error for 0 or above sim_interface::MAX_TARGETS.
 uint32_t checked_targets(uint32_t targets);
 
+// The push block a run's dispatches get (slot and mode per dispatch) and its
+// SPEC_ROUND_ANTIPODE value: GpuSimulation records these, and the native transcription of
+// the shaders (bench/native_kernel.cpp) takes the same values from here.
+sim_interface::SimPush sim_push(const SimParams& p, uint32_t n, double qs, double antipode, uint32_t slot,
+                                uint32_t mode);
+bool rounds_antipode(const SimParams& p, double antipode);
+
 class GpuSimulation : public Simulation {
  public:
   // set_up_run() and the device's limits first, so bad parameters or starts throw before

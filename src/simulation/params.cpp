@@ -7,21 +7,27 @@
 
 namespace sbn {
 
-std::string_view law_name(Law law) {
-  switch (law) {
-    case Law::InverseSquare: return "inverse-square";
-    case Law::Cosine: return "cosine";
-    case Law::CosineAll: return "cosine-all";
-    case Law::Chord: return "chord";
-  }
-  return "?";
-}
+std::string_view law_name(Law law) { return kLaws.at(uint32_t(law)).name; }
 
 Law parse_law(std::string_view text) {
-  for (Law l : {Law::InverseSquare, Law::Cosine, Law::CosineAll, Law::Chord})
-    if (text == law_name(l)) return l;
-  throw std::invalid_argument("unknown law '" + std::string(text) +
-                              "' (expected inverse-square, cosine or cosine-all)");
+  for (const LawInfo& l : kLaws)
+    if (text == l.name) return l.law;
+  throw std::invalid_argument("unknown law '" + std::string(text) + "' (expected " + law_help() + ")");
+}
+
+std::string law_help() {
+  std::string out;
+  for (const LawInfo& l : kLaws) {
+    out += (out.empty() ? "" : ", ") + std::string(l.name);
+    if (!l.note.empty()) out += " (" + std::string(l.note) + ")";
+  }
+  return out;
+}
+
+std::string law_choices() {
+  std::string out;
+  for (const LawInfo& l : kLaws) out += (out.empty() ? "" : "|") + std::string(l.name);
+  return out;
 }
 
 double default_qs(uint32_t n, Law law) {

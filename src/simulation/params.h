@@ -7,19 +7,9 @@
 #include <string>
 #include <string_view>
 
+#include "simulation/laws.h"
+
 namespace sbn {
-
-// Force laws. The value is the shader's specialization constant.
-enum class Law : uint32_t {
-  InverseSquare = 0,  // eq. 2: w = 1/theta^2
-  Cosine = 1,         // eq. 3 restricted to the near hemisphere: w = max(cos theta, 0)
-  CosineAll = 2,      // eq. 3 taken literally over all pairs: w = cos theta (antipode-blind)
-  Chord = 3,          // the gradient of eq. 4 itself: w / sin theta = 1 / |x_j - x_i|
-};
-
-std::string_view law_name(Law law);
-// Parses "inverse-square", "cosine" or "cosine-all"; throws std::invalid_argument.
-Law parse_law(std::string_view text);
 
 struct SimParams {
   Law law = Law::InverseSquare;

@@ -3,11 +3,12 @@
 // comparison, force error, and float32 models of the shader's angle arithmetic.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <string>
 #include <vector>
 
 #include "sets/point_set.h"
+#include "shaders/sim_float.h"
+#include "support/force_error.h"
 
 namespace sbn::hard {
 
@@ -58,15 +59,8 @@ inline double inverse_theta_energy(const Points& x) {
   return u;
 }
 
-// Worst |a_gpu - a_cpu| over particles, relative to the largest |a_cpu|.
-inline double relative_force_error(const std::vector<glm::dvec3>& gpu, const std::vector<glm::dvec3>& cpu) {
-  double worst = 0.0, scale = 0.0;
-  for (size_t i = 0; i < cpu.size(); ++i) {
-    worst = std::max(worst, glm::length(gpu[i] - cpu[i]));
-    scale = std::max(scale, glm::length(cpu[i]));
-  }
-  return worst / scale;
-}
+// relative_force_error: support/force_error.h.
+using test::relative_force_error;
 
 inline bool all_finite_unit(const Points& x, double tol, double* worst_out = nullptr) {
   double worst = 0.0;
@@ -80,21 +74,8 @@ inline bool all_finite_unit(const Points& x, double tol, double* worst_out = nul
 }
 
 // ---- float32 models of the angle (test 4) ----
-// The shader's angle_between (Abramowitz & Stegun 4.4.49), in float32, same operation order.
-inline float shader_atan2(float s, float c) {
-  float ac = std::abs(c);
-  float t = std::min(s, ac) / std::max(s, ac);
-  float t2 = t * t;
-  float p =
-      t * (1.0f + t2 * (-0.3333314528f +
-                        t2 * (0.1999355085f +
-                              t2 * (-0.1420889944f +
-                                    t2 * (0.1065626393f +
-                                          t2 * (-0.0752896400f +
-                                                t2 * (0.0429096138f + t2 * (-0.0161657367f + t2 * 0.0028662257f))))))));
-  float r = s > ac ? 1.5707963268f - p : p;
-  return c < 0.0f ? std::numbers::pi_v<float> - r : r;
-}
+// The shader's angle_between (Abramowitz & Stegun 4.4.49): shaders/sim_float.h itself.
+inline float shader_atan2(float s, float c) { return sim_interface::angle_between(s, c); }
 
 struct AngleErrors {
   double reference;    // angle between the two float32 vectors, in double

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <numbers>
 #include <stdexcept>
@@ -151,6 +153,31 @@ TEST(PeerSets, NamedSetErrorsSayWhatIsWrong) {
   EXPECT_NE(message("halton", 64).find("sobol"), std::string::npos);
   EXPECT_NE(message("healpix", 64).find("48 (Nside 2) or 108 (Nside 3)"), std::string::npos);
   EXPECT_NE(message("sobol", 0).find("N >= 1"), std::string::npos);
+}
+
+// src/sets/named_sets.def is the one list: the README, the error message and the table
+// names follow it.
+TEST(PeerSets, RegistryReachesReadmeAndMessages) {
+  std::ifstream in(SBN_SOURCE_DIR "/README.md");
+  ASSERT_TRUE(in) << "cannot read README.md";
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string choices = "`--method " + joined(named_set_methods(), "|") + "`";
+  EXPECT_NE(readme.find(choices), std::string::npos) << "README.md should list " << choices;
+  std::string message;
+  try {
+    generate_named_set("halton", 64, 1);
+  } catch (const std::invalid_argument& e) {
+    message = e.what();
+  }
+  for (const NamedSet& s : named_sets()) {
+    EXPECT_NE(message.find(std::string(s.name)), std::string::npos) << message;
+    // A rendered set's name is a table stem and a GLSL macro prefix: [a-z][a-z0-9_]*.
+    const std::string name(s.name);
+    EXPECT_TRUE(!name.empty() && name[0] >= 'a' && name[0] <= 'z' &&
+                name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") == std::string::npos)
+        << name;
+    EXPECT_FALSE(s.label.empty()) << name;
+  }
 }
 
 }  // namespace

@@ -3,21 +3,7 @@
 # error with exit code 2 for each kind of bad input.
 set -u
 ev=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-fail=0
-check_error() {  # expected-text args...
-  local want=$1; shift
-  "$ev" "$@" >"$dir/out" 2>"$dir/err"; local rc=$?
-  if [ $rc -ne 2 ] || ! grep -q -- "$want" "$dir/err" || [ "$(wc -l <"$dir/err")" -ne 1 ] ||
-     ! grep -q '^sbn-eval: ' "$dir/err" || [ -s "$dir/out" ]; then
-    echo "FAIL: sbn-eval $* -> rc=$rc, stderr: $(cat "$dir/err")"; fail=1
-  fi
-}
-check() {  # description command...
-  local what=$1; shift
-  if ! "$@"; then echo "FAIL: $what"; fail=1; fi
-}
+source "$(dirname "$0")/../support/cli_check.sh"
 printf '1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n' >"$dir/octa.txt"
 
 "$ev" --help >"$dir/help" 2>&1; check "--help exits 0" test $? -eq 0
@@ -49,18 +35,18 @@ OMP_NUM_THREADS=2 "$ev" --json --spectrum 8 --pcf 8 "$dir/spiral.txt" >"$dir/two
 check "same output with 1 and 2 threads" cmp -s "$dir/one.json" "$dir/two.json"
 "$ev" '{"x":1}' "$dir/spiral.txt" >/dev/null 2>&1; check "odd file name is just unreadable" test $? -eq 2
 
-check_error "no point files" --json
-check_error "cannot read point file" "$dir/missing.txt"
-check_error "unknown option --bogus" --bogus "$dir/octa.txt"
-check_error "needs a value" "$dir/octa.txt" --pcf
-check_error "not a non-negative integer" --spectrum x "$dir/octa.txt"
-check_error "out of range" --pcf 0 "$dir/octa.txt"
-check_error "out of range" --pcf-max 4 "$dir/octa.txt"
-check_error "out of range" --caps 0 "$dir/octa.txt"
+check_error "no point files" "$ev" --json
+check_error "cannot read point file" "$ev" "$dir/missing.txt"
+check_error "unknown option --bogus" "$ev" --bogus "$dir/octa.txt"
+check_error "needs a value" "$ev" "$dir/octa.txt" --pcf
+check_error "not a non-negative integer" "$ev" --spectrum x "$dir/octa.txt"
+check_error "out of range" "$ev" --pcf 0 "$dir/octa.txt"
+check_error "out of range" "$ev" --pcf-max 4 "$dir/octa.txt"
+check_error "out of range" "$ev" --caps 0 "$dir/octa.txt"
 printf '1 0 0\n0 1\n' >"$dir/bad.txt"
-check_error "expected 3 columns" "$dir/octa.txt" "$dir/bad.txt"
+check_error "expected 3 columns" "$ev" "$dir/octa.txt" "$dir/bad.txt"
 printf '1 0 0\n0 0 2\n' >"$dir/bad.txt"
-check_error "not a unit vector" "$dir/bad.txt"
+check_error "not a unit vector" "$ev" "$dir/bad.txt"
 printf '# only a comment\n' >"$dir/bad.txt"
-check_error "holds no points" "$dir/bad.txt"
+check_error "holds no points" "$ev" "$dir/bad.txt"
 exit $fail

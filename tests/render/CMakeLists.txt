@@ -7,7 +7,7 @@ gtest_discover_tests(render_core_tests TEST_PREFIX render. PROPERTIES ENVIRONMEN
 
 add_executable(render_vulkan_tests render_test.cpp)
 target_include_directories(render_vulkan_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(render_vulkan_tests PRIVATE sbn_render sbn_shader_interface sbn_table_manifest GTest::gtest_main)
+target_link_libraries(render_vulkan_tests PRIVATE sbn_render sbn_shader_interface sbn_table_manifest sbn_peers GTest::gtest_main)
 gtest_discover_tests(render_vulkan_tests TEST_PREFIX render. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
 
 add_test(NAME render.cli

@@ -1,4 +1,5 @@
-add_executable(simulation_tests twin_agreement_test.cpp simulation_behaviour_test.cpp)
+add_executable(simulation_tests twin_agreement_test.cpp simulation_behaviour_test.cpp laws_test.cpp)
+target_compile_definitions(simulation_tests PRIVATE SBN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(simulation_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(simulation_tests PRIVATE sbn_simulation sbn_metrics GTest::gtest_main)
 gtest_discover_tests(simulation_tests TEST_PREFIX simulation. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")

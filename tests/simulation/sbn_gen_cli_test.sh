@@ -3,33 +3,24 @@
 # exit code 2 for each kind of bad input.
 set -u
 gen=$1
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-fail=0
-check_error() {  # expected-text args...
-  local want=$1; shift
-  "$gen" "$@" >"$dir/out" 2>"$dir/err"; local rc=$?
-  if [ $rc -ne 2 ] || ! grep -q -- "$want" "$dir/err" || [ "$(wc -l <"$dir/err")" -ne 1 ]; then
-    echo "FAIL: sbn-gen $* -> rc=$rc, stderr: $(cat "$dir/err")"; fail=1
-  fi
-}
-check_error "--n" --n 1 --out "$dir/p.txt"
-check_error "out of range" --n 1 --method fibonacci --out "$dir/p.txt"
-check_error "qs" --n 64 --qs -1 --out "$dir/p.txt"
-check_error "unknown law" --n 64 --law coulomb --out "$dir/p.txt"
-check_error "cannot read" --n 64 --init "$dir/missing.txt" --out "$dir/p.txt"
-check_error "unknown option" --n 64 --bogus --out "$dir/p.txt"
-check_error "needs a value" --n 64 --out
-check_error "not a number" --n 64 --dt fast --out "$dir/p.txt"
-check_error "no Vulkan device" --n 64 --device no-such-gpu --out "$dir/p.txt"
-VK_DRIVER_FILES=/nonexistent/icd.json check_error "no Vulkan driver" --n 64 --out "$dir/p.txt"
-check_error "cannot write" --n 64 --method fibonacci --out "$dir/no/such/dir/p.txt"
+source "$(dirname "$0")/../support/cli_check.sh"
+check_error "--n" "$gen" --n 1 --out "$dir/p.txt"
+check_error "out of range" "$gen" --n 1 --method fibonacci --out "$dir/p.txt"
+check_error "qs" "$gen" --n 64 --qs -1 --out "$dir/p.txt"
+check_error "unknown law" "$gen" --n 64 --law coulomb --out "$dir/p.txt"
+check_error "cannot read" "$gen" --n 64 --init "$dir/missing.txt" --out "$dir/p.txt"
+check_error "unknown option" "$gen" --n 64 --bogus --out "$dir/p.txt"
+check_error "needs a value" "$gen" --n 64 --out
+check_error "not a number" "$gen" --n 64 --dt fast --out "$dir/p.txt"
+check_error "no Vulkan device" "$gen" --n 64 --device no-such-gpu --out "$dir/p.txt"
+VK_DRIVER_FILES=/nonexistent/icd.json check_error "no Vulkan driver" "$gen" --n 64 --out "$dir/p.txt"
+check_error "cannot write" "$gen" --n 64 --method fibonacci --out "$dir/no/such/dir/p.txt"
 printf '1 0 0\n0 1\n' >"$dir/bad.txt"
-check_error "expected 3 columns" --n 2 --init "$dir/bad.txt" --out "$dir/p.txt"
+check_error "expected 3 columns" "$gen" --n 2 --init "$dir/bad.txt" --out "$dir/p.txt"
 printf '1 0 0\nnan 0 1\n' >"$dir/bad.txt"
-check_error "non-finite" --n 2 --init "$dir/bad.txt" --out "$dir/p.txt"
+check_error "non-finite" "$gen" --n 2 --init "$dir/bad.txt" --out "$dir/p.txt"
 printf '1 0 0\n0 0 2\n' >"$dir/bad.txt"
-check_error "not a unit vector" --n 2 --init "$dir/bad.txt" --out "$dir/p.txt"
+check_error "not a unit vector" "$gen" --n 2 --init "$dir/bad.txt" --out "$dir/p.txt"
 [ -e "$dir/p.txt" ] && { echo "FAIL: a failed run left $dir/p.txt"; fail=1; }
 
 # Same seed, same device: the same bytes; the summary names N, law, stop reason, energy.

@@ -9,22 +9,20 @@
 #include "sets/basic_sets.h"
 #include "simulation/cpu_twin.h"
 #include "simulation/gpu_simulation.h"
+#include "support/force_error.h"
 #include "support/vulkan_test.h"
 
 namespace sbn {
 namespace {
 
-class TwinAgreement : public test::VulkanTest, public ::testing::WithParamInterface<std::tuple<Law, uint32_t>> {};
-
-// Worst |a_gpu - a_cpu| over particles, relative to the largest |a_cpu|.
-double relative_force_error(const std::vector<glm::dvec3>& gpu, const std::vector<glm::dvec3>& cpu) {
-  double worst = 0.0, scale = 0.0;
-  for (size_t i = 0; i < cpu.size(); ++i) {
-    worst = std::max(worst, glm::length(gpu[i] - cpu[i]));
-    scale = std::max(scale, glm::length(cpu[i]));
-  }
-  return worst / scale;
+// Every law of the registry: a law accel.comp has no branch for gives NaN forces and fails.
+std::vector<Law> law_list() {
+  std::vector<Law> laws;
+  for (const LawInfo& l : kLaws) laws.push_back(l.law);
+  return laws;
 }
+
+class TwinAgreement : public test::VulkanTest, public ::testing::WithParamInterface<std::tuple<Law, uint32_t>> {};
 
 TEST_P(TwinAgreement, OneForceEvaluationAgrees) {
   auto [law, n] = GetParam();
@@ -35,15 +33,13 @@ TEST_P(TwinAgreement, OneForceEvaluationAgrees) {
   params.law = law;
   params.qs = 3.0;
   GpuSimulation gpu(device(), params, x);
-  double err = relative_force_error(gpu.accelerations(), cpu_accelerations(gpu.positions(), law, params.qs));
+  double err = test::relative_force_error(gpu.accelerations(), cpu_accelerations(gpu.positions(), law, params.qs));
   std::printf("[ measure ] law=%s N=%u max relative force error %.3e\n", std::string(law_name(law)).c_str(), n, err);
   EXPECT_LT(err, 1e-5);
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, TwinAgreement,
-                         ::testing::Combine(::testing::Values(Law::InverseSquare, Law::Cosine, Law::CosineAll,
-                                                              Law::Chord),
-                                            ::testing::Values(256u, 2048u)),
+                         ::testing::Combine(::testing::ValuesIn(law_list()), ::testing::Values(256u, 2048u)),
                          [](const auto& info) {
                            std::string law(law_name(std::get<0>(info.param)));
                            for (auto& c : law) c = c == '-' ? '_' : c;
