@@ -5,16 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cstddef>
-#include <cstdio>
-#include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "device/buffer.h"
 #include "device/commands.h"
@@ -23,7 +17,9 @@
 #include "shaders/move.spv.h"
 #include "shaders/sim_interface.h"
 #include "simulation/gpu_simulation.h"
+#include "support/glsl_compile.h"
 #include "support/push_block_offsets.h"
+#include "support/scratch_dir.h"
 #include "support/vulkan_test.h"
 
 namespace sbn::test {
@@ -40,21 +36,10 @@ constexpr const char* kShader =
     "void main() { o[0] = A; o[1] = B; o[2] = C; }\n";
 
 std::vector<uint32_t> compile(const std::string& source) {
-  char dir[] = "/tmp/sbn-shader-interface-XXXXXX";
-  if (!mkdtemp(dir)) throw std::runtime_error("mkdtemp failed");
-  const std::string comp = std::string(dir) + "/t.comp", spv = std::string(dir) + "/t.spv";
-  std::ofstream(comp) << source;
-  const std::string cmd = std::string(SBN_GLSLANG) + " -V --target-env vulkan1.2 --quiet -o " + spv + " " + comp;
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(spv, std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::remove(comp.c_str());
-  std::remove(spv.c_str());
-  rmdir(dir);
-  if (rc != 0 || bytes.empty() || bytes.size() % 4) throw std::runtime_error("glslang failed: " + cmd);
-  std::vector<uint32_t> words(bytes.size() / 4);
-  std::memcpy(words.data(), bytes.data(), bytes.size());
-  return words;
+  ScratchDir dir("sbn-shader-interface");
+  GlslCompile c = compile_glsl(dir.path(), source, "-V --target-env vulkan1.2 --quiet");
+  if (c.exit_code != 0 || c.spirv.empty()) throw std::runtime_error("glslang failed: " + c.command + "\n" + c.log);
+  return c.spirv;
 }
 
 TEST(SimPush, HasTheOffsetsTheShadersRead) {
@@ -72,7 +57,7 @@ class SpecConstants : public VulkanTest {
     static const std::vector<uint32_t> spirv = compile(kShader);
     Buffer out(device(), 3 * sizeof(uint32_t));
     ComputePipeline pipeline(device(), spirv.data(), spirv.size() * 4, 1, 0, spec);
-    pipeline.bind({&out});
+    pipeline.bind({{0, &out}});
     Commands cmd(device());
     cmd.begin();
     cmd.dispatch(pipeline, 1, nullptr);
@@ -94,6 +79,19 @@ TEST_F(SpecConstants, AnIdGivenTwiceIsRefused) {
   } catch (const std::logic_error& e) {
     EXPECT_STREQ(e.what(), "ComputePipeline: specialization constant id 5 given twice");
   }
+}
+
+// Buffers are bound by their BINDING_* key: a list that misses a binding, names one twice or
+// names one the layout lacks is refused, before any descriptor is written.
+TEST_F(SpecConstants, BindingsAreKeyedAndComplete) {
+  const std::vector<uint32_t> spirv = compile(kShader);
+  Buffer a(device(), 16), b(device(), 16);
+  ComputePipeline two(device(), spirv.data(), spirv.size() * 4, 2, 0, {});
+  EXPECT_THROW(two.bind({{0, &a}}), std::logic_error);           // binding 1 missing
+  EXPECT_THROW(two.bind({{0, &a}, {0, &b}}), std::logic_error);  // 0 twice
+  EXPECT_THROW(two.bind({{0, &a}, {2, &b}}), std::logic_error);  // no binding 2
+  EXPECT_THROW(two.bind({{0, &a}, {1, nullptr}}), std::logic_error);
+  EXPECT_NO_THROW(two.bind({{1, &b}, {0, &a}}));  // any order
 }
 
 TEST(Targets, AboveTheShadersArraysIsRefused) {

@@ -3,21 +3,7 @@
 # against itself, and a one-line error with exit code 2 for each kind of bad input.
 set -u
 render=$1 compare=$2 sky=$3 scenes=$4
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-fail=0
-check() {  # description command...
-  local what=$1; shift
-  if ! "$@"; then echo "FAIL: $what"; fail=1; fi
-}
-check_error() {  # tool-name expected-text command...
-  local tool=$1 want=$2; shift 2
-  "$@" >"$dir/out" 2>"$dir/err"; local rc=$?
-  if [ $rc -ne 2 ] || ! grep -q -- "$want" "$dir/err" || [ "$(wc -l <"$dir/err")" -ne 1 ] ||
-     ! grep -q "^$tool: " "$dir/err"; then
-    echo "FAIL: $* -> rc=$rc, stderr: $(cat "$dir/err")"; fail=1
-  fi
-}
+source "$(dirname "$0")/../support/cli_check.sh"
 
 "$sky" --width 64 --height 32 --out "$dir/sky.exr"; check "sbn-sky exits 0" test $? -eq 0
 "$sky" --width 64 --height 32 --out "$dir/sky2.exr"
@@ -44,44 +30,44 @@ check "SSIM of an image with itself is 1, RMSE 0" grep -qx "ssim 1.000000 rmse 0
 "$compare" --montage "$dir/m.png" "$dir/a.exr" "$dir/a.exr"; check "montage" test -s "$dir/m.png"
 
 # Bad input: a one-line error and exit code 2, before any device work.
-check_error sbn-render "cannot open file" "$render" --scene "$dir/none.gltf" --env "$dir/sky.exr" --out "$dir/x"
+check_error "cannot open file" "$render" --scene "$dir/none.gltf" --env "$dir/sky.exr" --out "$dir/x"
 echo "not an exr" >"$dir/bad.exr"
-check_error sbn-render "not an OpenEXR file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/bad.exr" --out "$dir/x"
+check_error "not an OpenEXR file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/bad.exr" --out "$dir/x"
 head -c 100 "$dir/sky.exr" >"$dir/cut.exr"
-check_error sbn-render "cannot read OpenEXR file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/cut.exr" --out "$dir/x"
-check_error sbn-render "cannot open file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/none.exr" --out "$dir/x"
+check_error "cannot read OpenEXR file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/cut.exr" --out "$dir/x"
+check_error "cannot open file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/none.exr" --out "$dir/x"
 echo "{ broken" >"$dir/bad.gltf"
-check_error sbn-render "not a readable glTF file" "$render" --scene "$dir/bad.gltf" --env "$dir/sky.exr" --out "$dir/x"
-check_error sbn-render "unknown point set" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --set nope --out "$dir/x"
-check_error sbn-render "no sbn table with 33" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --samples 33 --out "$dir/x"
-check_error sbn-render "is required" "$render" --scene "$scenes/shadows.gltf" --out "$dir/x"
-check_error sbn-render "unknown option" "$render" --bogus
-check_error sbn-render "cannot be rotated" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --rotate --out "$dir/x"
-check_error sbn-render "need --reference" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference-directions 9 --out "$dir/x"
-check_error sbn-render "drop --samples" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --samples 32 --out "$dir/x"
-check_error sbn-render "cannot write" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --width 16 --height 16 --out "$dir/no/such/dir/x"
+check_error "not a readable glTF file" "$render" --scene "$dir/bad.gltf" --env "$dir/sky.exr" --out "$dir/x"
+check_error "unknown point set" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --set nope --out "$dir/x"
+check_error "no sbn table with 33" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --samples 33 --out "$dir/x"
+check_error "is required" "$render" --scene "$scenes/shadows.gltf" --out "$dir/x"
+check_error "unknown option" "$render" --bogus
+check_error "cannot be rotated" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --rotate --out "$dir/x"
+check_error "need --reference" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference-directions 9 --out "$dir/x"
+check_error "drop --samples" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --samples 32 --out "$dir/x"
+check_error "cannot write" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --width 16 --height 16 --out "$dir/no/such/dir/x"
 check "no output left by failed runs" test ! -e "$dir/x.exr"
 # Outputs are checked before rendering (a 256 x 256 reference takes about a minute): a prefix
 # naming no file, a missing directory, a PNG target that is a directory. Nothing is left.
 mkdir -p "$dir/outs/y.png"
-check_error sbn-render "names no file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --out ""
-check_error sbn-render "names no file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --out "$dir/outs/"
-check_error sbn-render "it is a directory" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --out "$dir/outs/y"
+check_error "names no file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --out ""
+check_error "names no file" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference --out "$dir/outs/"
+check_error "it is a directory" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --out "$dir/outs/y"
 start=$(date +%s)
-check_error sbn-render "cannot write" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference \
+check_error "cannot write" "$render" --scene "$scenes/shadows.gltf" --env "$dir/sky.exr" --reference \
   --width 2048 --height 2048 --out "$dir/no/such/dir/x"
 check "an unwritable --out fails before the render" test $(( $(date +%s) - start )) -lt 10
 check "nothing left in the output directory" test "$(find "$dir/outs" -type f | wc -l)" -eq 0
 check "no hidden outputs" test ! -e "$dir/outs/.exr" -a ! -e "$dir/outs/.png" -a ! -e ".exr"
 
-check_error sbn-compare "cannot open file" "$compare" "$dir/a.exr" "$dir/none.exr"
-check_error sbn-compare "not an OpenEXR file" "$compare" "$dir/a.exr" "$dir/bad.exr"
-check_error sbn-compare "differ in size" "$compare" "$dir/a.exr" "$dir/sky.exr"
-check_error sbn-compare "needs two images" "$compare" "$dir/a.exr"
-check_error sbn-sky "out of range" "$sky" --sun-radius 90 --out "$dir/s.exr"
-check_error sbn-sky "is required" "$sky"
-check_error sbn-sky "add --float" "$sky" --width 2048 --height 1024 --sun-radius 0.27 --out "$dir/s.exr"
+check_error "cannot open file" "$compare" "$dir/a.exr" "$dir/none.exr"
+check_error "not an OpenEXR file" "$compare" "$dir/a.exr" "$dir/bad.exr"
+check_error "differ in size" "$compare" "$dir/a.exr" "$dir/sky.exr"
+check_error "needs two images" "$compare" "$dir/a.exr"
+check_error "out of range" "$sky" --sun-radius 90 --out "$dir/s.exr"
+check_error "is required" "$sky"
+check_error "add --float" "$sky" --width 2048 --height 1024 --sun-radius 0.27 --out "$dir/s.exr"
 check "no half-float sky with an infinite sun" test ! -e "$dir/s.exr"
-check_error sbn-sky "covers no texel" "$sky" --width 256 --height 128 --sun-radius 0.27 --out "$dir/s.exr"
+check_error "covers no texel" "$sky" --width 256 --height 128 --sun-radius 0.27 --out "$dir/s.exr"
 
 exit $fail

@@ -11,26 +11,16 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render/scene.h"
+#include "support/scratch_dir.h"
 
 namespace sbn::render::test {
 
-// A fresh directory per test, removed afterwards unless the test failed.
-class Scratch {
+// A fresh directory per test (support/scratch_dir.h), removed afterwards unless the test
+// failed; `/` gives a path string, as the render functions take.
+class Scratch : public sbn::test::ScratchDir {
  public:
-  Scratch() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() / ("sbn-render-" + std::string(info->test_suite_name()) + "-" +
-                                                      info->name() + "-" + std::to_string(getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~Scratch() {
-    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(path_);
-  }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
+  Scratch() : ScratchDir("sbn-render") {}
+  std::string operator/(const std::string& name) const { return (path() / name).string(); }
 };
 
 inline std::string read_bytes(const std::string& path) {

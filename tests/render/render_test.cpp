@@ -9,6 +9,8 @@
 #include <cstring>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <set>
+#include <string>
 
 #include "render/bvh.h"
 #include "render/reference.h"
@@ -16,6 +18,7 @@
 #include "render/renderer.h"
 #include "render/sky.h"
 #include "render/variants.h"
+#include "sets/named_sets.h"
 #include "shaders/render/render_interface.h"
 #include "support/push_block_offsets.h"
 #include "support/vulkan_test.h"
@@ -85,12 +88,18 @@ TEST(RenderPush, HasTheOffsetsEveryVariantReads) {
     EXPECT_EQ(sbn::test::push_block_offsets(v.spirv, v.spirv_bytes), host) << v.name;
 }
 
-TEST_F(Render, SphereUnderConstantEnvironmentIntegratesToTheAnalyticValue) {
-  Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f);
-  Renderer r(device(), s, constant_env(1.0f));
+// The view of the analytic cases: 40 x 40 pixels from 4 units away.
+RenderOptions analytic_sphere_view() {
   RenderOptions o;
   o.width = o.height = 40;
   o.camera = looking_at_origin(4.0f);
+  return o;
+}
+
+TEST_F(Render, SphereUnderConstantEnvironmentIntegratesToTheAnalyticValue) {
+  Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f);
+  Renderer r(device(), s, constant_env(1.0f));
+  RenderOptions o = analytic_sphere_view();
   auto mask = hit_mask(s, r.bvh(), *o.camera, o.width, o.height);
   struct Case {
     const char* set;
@@ -127,9 +136,7 @@ TEST_F(Render, SphereUnderConstantEnvironmentIntegratesToTheAnalyticValue) {
 TEST_F(Render, ProgressiveTableRendersAnySampleCount) {
   Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f);
   Renderer r(device(), s, constant_env(1.0f));
-  RenderOptions o;
-  o.width = o.height = 40;
-  o.camera = looking_at_origin(4.0f);
+  RenderOptions o = analytic_sphere_view();
   auto mask = hit_mask(s, r.bvh(), *o.camera, o.width, o.height);
   const TableVariant& v = find_variant("sbn-progressive", 100);
   ASSERT_TRUE(v.progressive);
@@ -191,7 +198,7 @@ TEST_F(Render, ConvexSceneGetsPipelineWithoutVisibilityRaysAndTheSameImage) {
 
 // Open surfaces, whose insides are seen from the back and shadow themselves: from every
 // camera the specialised pipeline gives the full pipeline's image bit for bit. Where the
-// inside is in view it traces rays (the rule before issue 10 traced none and lost the
+// inside is in view it traces rays (the earlier rule traced none and lost the
 // bowl's shadow on its own wall), and fewer than the full pipeline where outsides are.
 TEST_F(Render, OpenSurfacesRenderBitForBitAsTheFullPipeline) {
   struct View {
@@ -335,6 +342,25 @@ TEST(Variants, FollowTheTableWritersNameRuleAndCutOff) {
   }
 }
 
+// render.cmake reads the rendered sets from src/sets/named_sets.def: every one of them is
+// built at the sizes the SBN tables are, and no other peer set is built.
+TEST(Variants, EveryRenderedNamedSetIsBuiltAtEverySize) {
+  std::set<uint32_t> sbn_sizes;
+  std::set<std::pair<std::string, uint32_t>> built;
+  for (const TableVariant& v : table_variants()) {
+    if (std::string(v.set) == "sbn") sbn_sizes.insert(v.n);
+    if (!v.progressive && std::string(v.set) != "sbn") built.emplace(v.set, v.n);
+  }
+  ASSERT_FALSE(sbn_sizes.empty());
+  const std::vector<std::string> rendered = sbn::rendered_set_methods();
+  ASSERT_FALSE(rendered.empty());
+  for (const std::string& set : rendered)
+    for (uint32_t n : sbn_sizes) EXPECT_TRUE(built.count({set, n})) << set << " " << n << " is not built";
+  for (const auto& [set, n] : built)
+    EXPECT_TRUE(std::find(rendered.begin(), rendered.end(), set) != rendered.end())
+        << set << " " << n << " is built but not a rendered set of named_sets.def";
+}
+
 // The same table through the const array and through the storage buffer.
 TEST_F(Render, StorageBufferPathMatchesConstArrayPath) {
   // The forced-buffer variant is built for the first of SBN_RENDER_SIZES.
@@ -396,9 +422,7 @@ TEST_F(Render, ReferenceQuadratureIntegratesTheAnalyticValue) {
   Scene s = sphere_scene(glm::vec3(0.0f), 1.0f, 0.8f);
   Image env = constant_env(1.0f);
   Renderer r(device(), s, env);
-  RenderOptions o;
-  o.width = o.height = 40;
-  o.camera = looking_at_origin(4.0f);
+  RenderOptions o = analytic_sphere_view();
   auto mask = hit_mask(s, r.bvh(), *o.camera, o.width, o.height);
   for (uint32_t k : {4096u, 16384u}) {
     QuadratureParams qp;

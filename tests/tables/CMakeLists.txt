@@ -9,6 +9,7 @@ set(SBN_TABLES_TEST_DEFS
 add_executable(tables_tests bin_test.cpp header_test.cpp manifest_test.cpp oct32_test.cpp cli_test.cpp
                transaction_test.cpp export_test.cpp loader_c_test.cpp
                progressive_table_test.cpp)
+target_include_directories(tables_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(tables_tests PRIVATE sbn_table_manifest GTest::gtest_main)
 target_compile_definitions(tables_tests PRIVATE ${SBN_TABLES_TEST_DEFS})
 add_dependencies(tables_tests sbn-table)

@@ -155,10 +155,8 @@ void expect_glsl_compiles(const ScratchDir& dir, const std::string& prelude, con
                     "#include \"sbn_tables.h\"\nlayout(local_size_x = 8) in;\n"
                     "layout(std430, binding = 0) writeonly buffer Out { float o[]; };\n" +
                     body;
-  write_text(dir / "t.comp", src);
-  std::string out, cmd = std::string(SBN_GLSLANG) + " " + target + " -o " + (dir / "t.spv").string() + " " +
-                         (dir / "t.comp").string();
-  EXPECT_EQ(run_command(cmd, &out), 0) << cmd << "\n" << out;
+  GlslCompile c = compile_glsl(dir.path(), src, target);
+  EXPECT_EQ(c.exit_code, 0) << c.command << "\n" << c.log;
 }
 
 TEST(Header, CompilesAsGlslWithDefaultCutOff) {
@@ -225,14 +223,12 @@ TEST(Header, DISABLED_GlslCompileTime) {
                         (buffer ? "layout(std430, binding = 1) " + M + "_BUFFER;\n" : "") +
                         "void main() { uint i = gl_GlobalInvocationID.x;\n  o[i] = " + M + "_POINT(i % " + M +
                         "_N).x; }\n";
-      write_text(dir / "t.comp", src);
-      std::string out, cmd = std::string(SBN_GLSLANG) + " -V --target-env vulkan1.2 -o " + (dir / "t.spv").string() +
-                             " " + (dir / "t.comp").string();
       auto start = std::chrono::steady_clock::now();
-      ASSERT_EQ(run_command(cmd, &out), 0) << out;
+      GlslCompile c = compile_glsl(dir.path(), src);
+      ASSERT_EQ(c.exit_code, 0) << c.log;
       double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       std::printf("N = %4u %-14s glslangValidator %.2f s, SPIR-V %zu bytes\n", n,
-                  buffer ? "storage buffer" : "const array", s, read_text(dir / "t.spv").size());
+                  buffer ? "storage buffer" : "const array", s, 4 * c.spirv.size());
     }
   }
 }

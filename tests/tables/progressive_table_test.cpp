@@ -112,10 +112,8 @@ TEST(ProgressiveTable, GlslMacrosCompileOnBothPaths) {
         "  for (uint i = 0u; i < count; ++i) s += SBN_PROGRESSIVE_2000_SAMPLE(i) * SBN_PROGRESSIVE_2000_WEIGHT(count);\n"
         "  if (SBN_PROGRESSIVE_0064_COUNT_OK(count)) s += SBN_PROGRESSIVE_0064_SAMPLE(0u);\n"
         "  o[0] = s.x + float(SBN_PROGRESSIVE_2000_PROGRESSIVE);\n}\n";
-    write_text(dir / "t.comp", src);
-    std::string out, cmd = std::string(SBN_GLSLANG) + " -V --target-env vulkan1.2 -o " + (dir / "t.spv").string() +
-                           " " + (dir / "t.comp").string();
-    EXPECT_EQ(run_command(cmd, &out), 0) << prelude << "\n" << out;
+    GlslCompile c = compile_glsl(dir.path(), src);
+    EXPECT_EQ(c.exit_code, 0) << prelude << "\n" << c.log;
   }
 }
 

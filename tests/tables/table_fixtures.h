@@ -1,6 +1,6 @@
 #pragma once
-// Shared helpers for the table tests: a deterministic test table, scratch directories,
-// and running external tools (compilers, glslangValidator, sbn-table).
+// Shared helpers for the table tests: a deterministic test table, and running external
+// tools (compilers, sbn-table). Scratch directories and glslang: tests/support/.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,6 +15,8 @@
 #include <numbers>
 #include <string>
 
+#include "support/glsl_compile.h"
+#include "support/scratch_dir.h"
 #include "tables/table.h"
 
 namespace sbn::test {
@@ -35,31 +37,8 @@ inline Table fibonacci_table(uint32_t n, Encoding encoding = Encoding::Float32) 
   return t;
 }
 
-// A fresh empty directory named after the running test, removed afterwards unless the
-// test failed (then it is kept for inspection).
-class ScratchDir {
- public:
-  ScratchDir() {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = std::filesystem::temp_directory_path() / ("sbn-tables-" + std::string(info->test_suite_name()) + "-" +
-                                                      info->name() + "-" + std::to_string(getpid()));
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ScratchDir(ScratchDir&& other) noexcept : path_(std::move(other.path_)) { other.path_.clear(); }
-  ScratchDir(const ScratchDir&) = delete;
-  ScratchDir& operator=(const ScratchDir&) = delete;
-  ~ScratchDir() {
-    if (!path_.empty() && !::testing::Test::HasFailure()) std::filesystem::remove_all(path_);
-  }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-  std::string string() const { return path_.string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
-inline ScratchDir scratch_dir() { return ScratchDir(); }
+// Scratch directories: support/scratch_dir.h.
+inline ScratchDir scratch_dir() { return ScratchDir("sbn-tables"); }
 
 inline void write_text(const std::filesystem::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;

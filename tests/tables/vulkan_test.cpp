@@ -33,14 +33,9 @@ std::string shader(bool buffer_path) {
 }
 
 std::vector<uint32_t> compile(const ScratchDir& dir, const std::string& source) {
-  write_text(dir / "t.comp", source);
-  std::string out, cmd = std::string(SBN_GLSLANG) + " -V --target-env vulkan1.2 --quiet -o " +
-                         (dir / "t.spv").string() + " " + (dir / "t.comp").string();
-  if (run_command(cmd, &out) != 0) ADD_FAILURE() << cmd << "\n" << out;
-  std::string spv = read_text(dir / "t.spv");
-  std::vector<uint32_t> words(spv.size() / 4);
-  std::memcpy(words.data(), spv.data(), words.size() * 4);
-  return words;
+  GlslCompile c = compile_glsl(dir.path(), source, "-V --target-env vulkan1.2 --quiet");
+  if (c.exit_code != 0) ADD_FAILURE() << c.command << "\n" << c.log;
+  return c.spirv;
 }
 
 class TableShader : public VulkanTest {
@@ -61,9 +56,9 @@ class TableShader : public VulkanTest {
     std::memcpy(table.data(), load.table.payload.data(), load.table.payload.size());
     ComputePipeline pipeline(device(), spirv.data(), spirv.size() * 4, buffer_path ? 2 : 1, 0, {});
     if (buffer_path)
-      pipeline.bind({&out, &table});
+      pipeline.bind({{0, &out}, {1, &table}});
     else
-      pipeline.bind({&out});
+      pipeline.bind({{0, &out}});
     Commands cmd(device());
     cmd.begin();
     cmd.dispatch(pipeline, kN / 8, nullptr);
