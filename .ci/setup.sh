@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One-command set-up on Debian 12 and 13: installs missing packages, builds, then either bakes
 # the tables (`bake`, extra arguments go to sbn-bake, e.g. --force) or runs the test suite
-# (`test`). See README.md.
+# (`test`), or stops after the packages (`deps`, which .ci/run uses before its checks). See
+# README.md.
 set -euo pipefail
 mode=${1:-test}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -10,7 +11,8 @@ cd "$root"
 packages=(cmake ninja-build g++ pkg-config googletest libgtest-dev
           mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
           glslang-tools glslang-dev spirv-tools libglm-dev nlohmann-json3-dev libssl-dev
-          libtinygltf-dev libopenexr-dev libstb-dev clang libclang-rt-dev liblbfgs-dev)
+          libtinygltf-dev libopenexr-dev libstb-dev clang libclang-rt-dev liblbfgs-dev
+          clang-format python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -21,6 +23,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+
+[ "$mode" = deps ] && exit 0
 
 # lavapipe needs a runtime dir only to silence its warning; headless machines often lack one.
 export XDG_RUNTIME_DIR=${XDG_RUNTIME_DIR:-/tmp}
@@ -33,5 +37,5 @@ case "$mode" in
   bake) ./build/baker/sbn-bake --progressive --sizes 4096 --out tables "${@:2}" &&
         ./build/baker/sbn-bake --sizes 32..4096 --out tables "${@:2}" ;;
   test) cd build && ctest --output-on-failure ;;
-  *) echo "usage: $0 bake|test" >&2; exit 2 ;;
+  *) echo "usage: $0 bake|test|deps" >&2; exit 2 ;;
 esac

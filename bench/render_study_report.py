@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The rendering statistics (issue 10) from sbn-render-study's CSV: mean RMSE and SSIM with
+"""The rendering statistics from sbn-render-study's CSV: mean RMSE and SSIM with
 95% confidence intervals over the rotations, paired comparisons of SBN against each peer
 (the same rotations), log-log slopes of error against N, the reference's own error against
 the smallest error it ranks, and SVG plots. Writes the block between the study markers of
@@ -118,6 +118,21 @@ def main():
     rots = sorted({rot for k, v in by.items() if k[2] == "global" for rot in v})
     out = []
     P = out.append
+
+    def table_head(first, names):  # a markdown table's first two lines
+        P(f"| {first} | " + " | ".join(names) + " |")
+        P("|---|" + "---|" * len(names))
+
+    def rmse_tally(regime, peer, keys):  # SBN against peer over (scene, env, n): better / tie / worse
+        t = [0, 0, 0]
+        for scene, env, n in keys:
+            a, b = by.get((scene, env, regime, "sbn", n)), by.get((scene, env, regime, peer, n))
+            if not a or not b:
+                continue
+            common = sorted(set(a) & set(b))
+            m, e = ci95([a[r][0] - b[r][0] for r in common])
+            t[0 if m + e < 0 else 2 if m - e > 0 else 1] += 1
+        return f"{t[0]} / {t[1]} / {t[2]}"
     P(f"Written by `python3 bench/render_study_report.py` from {len(rows)} rows: scenes {', '.join(scenes)}; "
       f"environments {', '.join(envs)}; sets {', '.join(NAMES[s] for s in sets)}; N = "
       f"{', '.join(map(str, sizes))}; {len(rots)} rotations per case. {note}")
@@ -152,8 +167,7 @@ def main():
                     continue
                 P(f"*{scene} / {env}*")
                 P("")
-                P("| N | " + " | ".join(NAMES[s] for s in sets) + " |")
-                P("|---|" + "---|" * len(sets))
+                table_head("N", [NAMES[s] for s in sets])
                 for n in sizes:
                     cells = []
                     means = {}
@@ -180,8 +194,7 @@ def main():
         # SSIM summary, averaged over scenes and environments.
         P("Mean SSIM over all scenes and environments (each case's mean over the rotations, then averaged):")
         P("")
-        P("| N | " + " | ".join(NAMES[s] for s in sets) + " |")
-        P("|---|" + "---|" * len(sets))
+        table_head("N", [NAMES[s] for s in sets])
         for n in sizes:
             cells = []
             for s in sets:
@@ -226,45 +239,18 @@ def main():
         # The same tally per environment: the sun-size regime (sky12 against sky027) and each HDRI.
         P("Per environment (RMSE; better / tie / worse over scenes x N):")
         P("")
-        P("| environment | " + " | ".join(NAMES[p] for p in sets if p != "sbn") + " |")
-        P("|---|" + "---|" * (len(sets) - 1))
+        peers = [p for p in sets if p != "sbn"]
+        table_head("environment", [NAMES[p] for p in peers])
         for env in envs:
-            cells = []
-            for peer in sets:
-                if peer == "sbn":
-                    continue
-                t = [0, 0, 0]
-                for scene in scenes:
-                    for n in sizes:
-                        a, b = by.get((scene, env, regime, "sbn", n)), by.get((scene, env, regime, peer, n))
-                        if not a or not b:
-                            continue
-                        common = sorted(set(a) & set(b))
-                        m, e = ci95([a[r][0] - b[r][0] for r in common])
-                        t[0 if m + e < 0 else 2 if m - e > 0 else 1] += 1
-                cells.append(f"{t[0]} / {t[1]} / {t[2]}")
+            cells = [rmse_tally(regime, peer, [(scene, env, n) for scene in scenes for n in sizes]) for peer in peers]
             P(f"| {env} | " + " | ".join(cells) + " |")
         P("")
         # Per N (pooled over scenes and environments): where along N SBN wins or loses.
         P("Per N (RMSE; better / tie / worse over scenes x environments):")
         P("")
-        P("| N | " + " | ".join(NAMES[p] for p in sets if p != "sbn") + " |")
-        P("|---|" + "---|" * (len(sets) - 1))
+        table_head("N", [NAMES[p] for p in peers])
         for n in sizes:
-            cells = []
-            for peer in sets:
-                if peer == "sbn":
-                    continue
-                t = [0, 0, 0]
-                for scene in scenes:
-                    for env in envs:
-                        a, b = by.get((scene, env, regime, "sbn", n)), by.get((scene, env, regime, peer, n))
-                        if not a or not b:
-                            continue
-                        common = sorted(set(a) & set(b))
-                        m, e = ci95([a[r][0] - b[r][0] for r in common])
-                        t[0 if m + e < 0 else 2 if m - e > 0 else 1] += 1
-                cells.append(f"{t[0]} / {t[1]} / {t[2]}")
+            cells = [rmse_tally(regime, peer, [(scene, env, n) for scene in scenes for env in envs]) for peer in peers]
             P(f"| {n} | " + " | ".join(cells) + " |")
         P("")
         # Plots: per environment, the geometric mean over scenes of the mean RMSE.
@@ -321,8 +307,7 @@ def main():
     P("**As stored** (each set in its own orientation, one image per case; RMSE, geometric mean over scenes and "
       "environments):")
     P("")
-    P("| N | " + " | ".join(NAMES[s] for s in sets) + " |")
-    P("|---|" + "---|" * len(sets))
+    table_head("N", [NAMES[s] for s in sets])
     for n in sizes:
         cells = []
         for s in sets:
