@@ -14,7 +14,8 @@ list(JOIN SBN_NATIVE_FLAGS " " _flags)
 # The native kernel, compiled once per instruction-set variant (each its own symbol).
 add_library(sbn_bench_native OBJECT native_kernel.cpp native_kernel_512.cpp native_kernel_avx2.cpp
             native_common.cpp)
-# -Werror=switch: the kernel's switch over sbn::Law must name every law (src/simulation/laws.h).
+# -Werror=switch: any switch over an enum here must name every value (the kernel picks its
+# law by a fold over kLaws, src/simulation/laws.h, so a new law needs no line here).
 target_compile_options(sbn_bench_native PRIVATE ${SBN_NATIVE_FLAGS} ${OpenMP_CXX_FLAGS} -Werror=switch)
 target_link_libraries(sbn_bench_native PRIVATE sbn_simulation OpenMP::OpenMP_CXX)
 set_source_files_properties(native_kernel.cpp PROPERTIES COMPILE_DEFINITIONS

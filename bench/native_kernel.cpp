@@ -20,6 +20,9 @@
 // computes what one shader invocation computes. sbn-speed checks this to the bit against the
 // device on inputs that reach every branch (docs/speed.md).
 #include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "native_kernel.h"
 #include "shaders/sim_float.h"
@@ -131,20 +134,25 @@ void accelerate_law(const NativeState& s, float* ax, float* ay, float* az) {
                            s.pc.antipode, ax, ay, az);
 }
 
-// One case per Law and no default: -Werror=switch (bench/CMakeLists.txt) makes a missing one
-// a compile error.
-void accelerate(const NativeState& s, float* ax, float* ay, float* az) {
-  switch (s.law) {
-    case Law::InverseSquare:
-      if (s.round_antipode)
-        accelerate_law<Law::InverseSquare, true>(s, ax, ay, az);
-      else
-        accelerate_law<Law::InverseSquare>(s, ax, ay, az);
-      break;
-    case Law::Cosine: accelerate_law<Law::Cosine>(s, ax, ay, az); break;
-    case Law::CosineAll: accelerate_law<Law::CosineAll>(s, ax, ay, az); break;
-    case Law::Chord: accelerate_law<Law::Chord>(s, ax, ay, az); break;
+// One instantiation per row of kLaws, found by a fold over the list rather than a switch:
+// a law added to src/simulation/laws.h gets its kernel without a line here. The inverse-
+// square law also has the antipode rounding variant (SPEC_ROUND_ANTIPODE).
+template <Law LAW>
+void accelerate_one(const NativeState& s, float* ax, float* ay, float* az) {
+  if constexpr (LAW == Law::InverseSquare) {
+    if (s.round_antipode) return accelerate_law<LAW, true>(s, ax, ay, az);
   }
+  accelerate_law<LAW>(s, ax, ay, az);
+}
+
+template <size_t... K>
+void accelerate_by_law(const NativeState& s, float* ax, float* ay, float* az, std::index_sequence<K...>) {
+  const bool found = ((s.law == kLaws[K].law ? (accelerate_one<kLaws[K].law>(s, ax, ay, az), true) : false) || ...);
+  if (!found) throw std::logic_error("native kernel: law " + std::to_string(uint32_t(s.law)) + " is not in kLaws");
+}
+
+void accelerate(const NativeState& s, float* ax, float* ay, float* az) {
+  accelerate_by_law(s, ax, ay, az, std::make_index_sequence<kLaws.size()>());
 }
 
 // sim_common.glsl's rotate_by_axis, in float.

@@ -9,7 +9,7 @@
 namespace sbn {
 
 const std::vector<NamedSet>& named_sets() {
-#define SBN_NAMED_SET(name, rendered, label, generator) NamedSet{#name, rendered != 0, label, generator},
+#define SBN_NAMED_SET(name, rendered, label, ...) NamedSet{#name, rendered != 0, label, __VA_ARGS__},
   static const std::vector<NamedSet> sets = {
 #include "sets/named_sets.def"
   };
