@@ -19,7 +19,10 @@ os.makedirs(out_dir, exist_ok=True)
 tmp = tempfile.mkdtemp(prefix="sbn-peers-")
 env = dict(os.environ, XDG_RUNTIME_DIR=os.environ.get("XDG_RUNTIME_DIR", "/tmp"))
 SIZES = [32, 64, 128, 256, 512, 1024, 2048, 4096]
-PEERS = ["fibonacci", "hammersley", "sobol", "lp", "random"]
+# The named sets of src/sets/named_sets.def, in its order; HEALPix has its own sizes.
+NAMED = [line.split("(", 1)[1].split(",", 1)[0]
+         for line in open(os.path.join(root, "src", "sets", "named_sets.def")) if line.startswith("SBN_NAMED_SET(")]
+PEERS = [m for m in NAMED if m != "healpix"]
 HEALPIX = [48, 192, 768, 3072]
 
 
@@ -97,6 +100,8 @@ for n in [2048, 4096]:
 
 names = {"sbn": "SBN (baked)", "fibonacci": "spherical Fibonacci", "hammersley": "Hammersley", "sobol": "Sobol",
          "lp": "LP (0,2)", "random": "random", "healpix": "HEALPix"}
+for m in PEERS:
+    names.setdefault(m, m)  # a set added to named_sets.def since: its own name
 gp = f"""
 set terminal pngcairo size 900,600 font ",11"
 set output "{out_dir}/energy.png"
