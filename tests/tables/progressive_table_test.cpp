@@ -139,10 +139,8 @@ TEST(ProgressiveTable, GlslMacrosCompileOnBothPaths) {
         "  if (SBN_PROGRESSIVE_2000_BLOCK_OK(count, 16u)) s += SBN_PROGRESSIVE_2000_BLOCK_SAMPLE(count, 16u, 3u);\n"
         "  if (SBN_PROGRESSIVE_0064_BLOCK_OK(1, 32)) s += SBN_PROGRESSIVE_0064_BLOCK_SAMPLE(1, 32, 0);\n"
         "  o[0] = s.x + float(SBN_PROGRESSIVE_2000_PROGRESSIVE);\n}\n";
-    write_text(dir / "t.comp", src);
-    std::string out, cmd = std::string(SBN_GLSLANG) + " -V --target-env vulkan1.2 -o " + (dir / "t.spv").string() +
-                           " " + (dir / "t.comp").string();
-    EXPECT_EQ(run_command(cmd, &out), 0) << prelude << "\n" << out;
+    GlslCompile c = compile_glsl(dir.path(), src);
+    EXPECT_EQ(c.exit_code, 0) << prelude << "\n" << c.log;
   }
 }
 

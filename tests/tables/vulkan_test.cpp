@@ -103,9 +103,9 @@ class TableShader : public VulkanTest {
     std::memcpy(table.data(), load.table.payload.data(), load.table.payload.size());
     ComputePipeline pipeline(device(), spirv.data(), spirv.size() * 4, buffer_path ? 2 : 1, 0, {});
     if (buffer_path)
-      pipeline.bind({&out, &table});
+      pipeline.bind({{0, &out}, {1, &table}});
     else
-      pipeline.bind({&out});
+      pipeline.bind({{0, &out}});
     Commands cmd(device());
     cmd.begin();
     cmd.dispatch(pipeline, kN / 8, nullptr);
