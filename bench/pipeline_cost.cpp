@@ -102,9 +102,9 @@ int run(int argc, char** argv) {
         sbn::ComputePipeline pipeline(device, spirv.data(), spirv.size() * 4, buffer ? 2 : 1, 0, {});
         double c1 = cpu_seconds();
         if (buffer)
-          pipeline.bind({&out, &table});
+          pipeline.bind({{0, &out}, {1, &table}});
         else
-          pipeline.bind({&out});
+          pipeline.bind({{0, &out}});
         sbn::Commands cmd(device);
         cmd.begin();
         cmd.dispatch(pipeline, groups, nullptr);

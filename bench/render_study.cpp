@@ -20,6 +20,7 @@
 #include "render/renderer.h"
 #include "render/ssim.h"
 #include "render/variants.h"
+#include "study_inputs.h"
 #include "sets/named_sets.h"
 
 namespace {
@@ -42,13 +43,6 @@ const std::string kHelp =
     "                            block [T n, (T + 1) n) instead of the first n points\n"
     "Appends rows scene,env,regime,set,n,rotation,ssim,rmse,seconds (regime: stored, global,\n"
     "pixel, or reference-check) to the CSV, with a header if the file is new.\n";
-
-std::string base_name(const std::string& path) {
-  auto slash = path.rfind('/');
-  std::string b = slash == std::string::npos ? path : path.substr(slash + 1);
-  auto dot = b.rfind('.');
-  return dot == std::string::npos ? b : b.substr(0, dot);
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -85,19 +79,12 @@ int study(int argc, char** argv) {
     if (v->progressive && (uint64_t(frame) + 1) * n > v->n)
       throw UsageError("--frame " + std::to_string(frame) + ": " + v->name + " holds " + std::to_string(v->n / n) +
                        " frames of " + std::to_string(n));
-  const std::string scene_path = args.get("scene", "");
-  const std::string scene_name = base_name(scene_path);
-  Scene scene = load_gltf(scene_path);
-  std::vector<std::pair<std::string, Image>> envs;
-  for (const std::string& e : split_list(args.get("env", ""))) envs.emplace_back(base_name(e), read_exr(e));
-  if (envs.empty()) throw UsageError("--env names no file");
-  const std::string out_path = args.get("out", "");
-  const bool fresh = !std::ifstream(out_path).good();
-  std::ofstream out(out_path, std::ios::app);
-  if (!out) throw std::runtime_error("cannot write " + out_path);
-  if (fresh) out << "scene,env,regime,set,n,rotation,ssim,rmse,seconds\n";
+  bench::StudyInputs in = bench::load_study_inputs(args);
+  const std::string& scene_name = in.scene_name;
+  auto& envs = in.envs;
+  std::ofstream out = bench::open_rows(args.get("out", ""), "scene,env,regime,set,n,rotation,ssim,rmse,seconds");
   DeviceSession session = open_device(args);
-  Renderer renderer(*session.device, scene, envs.front().second);
+  Renderer renderer(*session.device, in.scene, envs.front().second);
   std::string env_name;
 
   auto row = [&](const char* regime, const std::string& set, uint32_t n, uint32_t rotation, const Comparison& c,

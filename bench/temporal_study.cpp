@@ -21,6 +21,7 @@
 #include "render/ssim.h"
 #include "render/variants.h"
 #include "sets/point_file.h"
+#include "study_inputs.h"
 
 namespace {
 
@@ -35,13 +36,6 @@ const char* kHelp =
     "frames 1..frame) to the CSV, with a header if the file is new. A sequence name may repeat\n"
     "(one row set per file: say NAME=FILE1,NAME=FILE2 for repetitions); the repetition index is\n"
     "the file's position among those with its name.\n";
-
-std::string base_name(const std::string& path) {
-  auto slash = path.rfind('/');
-  std::string b = slash == std::string::npos ? path : path.substr(slash + 1);
-  auto dot = b.rfind('.');
-  return dot == std::string::npos ? b : b.substr(0, dot);
-}
 
 int study(int argc, char** argv) {
   using namespace sbn;
@@ -91,20 +85,12 @@ int study(int argc, char** argv) {
   base.height = uint32_t(args.integer("height", 64, 16, 4096));
   QuadratureParams qp;
   qp.directions = uint32_t(args.integer("reference-directions", 16384, 1, 1u << 22));
-  const std::string scene_path = args.get("scene", "");
-  const std::string scene_name = base_name(scene_path);
-  Scene scene = load_gltf(scene_path);
-  std::vector<std::pair<std::string, Image>> envs;
-  for (const std::string& e : split_list(args.get("env", ""))) envs.emplace_back(base_name(e), read_exr(e));
-  if (envs.empty()) throw UsageError("--env names no file");
-  const std::string out_path = args.get("out", "");
-  const bool fresh = !std::ifstream(out_path).good();
-  std::ofstream out(out_path, std::ios::app);
-  if (!out) throw std::runtime_error("cannot write " + out_path);
-  if (fresh) out << "scene,env,sequence,repetition,k,frame,frame_rmse,mean_rmse\n";
+  bench::StudyInputs in = bench::load_study_inputs(args);
+  std::ofstream out =
+      bench::open_rows(args.get("out", ""), "scene,env,sequence,repetition,k,frame,frame_rmse,mean_rmse");
   DeviceSession session = open_device(args);
-  Renderer renderer(*session.device, scene, envs.front().second);
-  for (const auto& [env_name, env] : envs) {
+  Renderer renderer(*session.device, in.scene, in.envs.front().second);
+  for (const auto& [env_name, env] : in.envs) {
     renderer.set_environment(env);
     const Image reference = renderer.render(environment_quadrature(env, qp), base).image;
     auto t0 = std::chrono::steady_clock::now();
@@ -125,14 +111,14 @@ int study(int argc, char** argv) {
             mean.data[i] = float(sum[i] / double(t + 1));
           }
           char line[256];
-          std::snprintf(line, sizeof line, "%s,%s,%s,%u,%u,%u,%.6g,%.6g\n", scene_name.c_str(), env_name.c_str(),
+          std::snprintf(line, sizeof line, "%s,%s,%s,%u,%u,%u,%.6g,%.6g\n", in.scene_name.c_str(), env_name.c_str(),
                         s.name.c_str(), s.repetition, k, t + 1, rmse(frame, reference), rmse(mean, reference));
           out << line;
         }
         out.flush();
       }
     }
-    std::fprintf(stderr, "sbn-temporal-study: %s / %s: %.1f s\n", scene_name.c_str(), env_name.c_str(),
+    std::fprintf(stderr, "sbn-temporal-study: %s / %s: %.1f s\n", in.scene_name.c_str(), env_name.c_str(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   return 0;

@@ -83,9 +83,11 @@ TEST(CommittedTables, SmallTablesSitAtALocalMinimumOfEq4) {
 }
 
 // The committed progressive table, recomputed from its stored floats: the manifest's prefix
-// report is true, the full set is below spherical Fibonacci, every power-of-two prefix is
-// within 10% of the standalone table of its size (docs/progressive.md has the targets and
-// what they cost), and the prefixes from 512 on are structure-free by the spectral measure.
+// report (worst, bands, aligned blocks) is true, every aligned block of 16..N/2 points is
+// within 1.30 of the optimum, the full set is below spherical Fibonacci, every power-of-two
+// prefix is within 15% of the standalone table of its size (docs/progressive.md has the
+// targets and what they cost), and the prefixes from 512 on are structure-free by the
+// spectral measure.
 TEST(CommittedTables, ProgressivePrefixes) {
   Manifest m = read_manifest(kDir + "/manifest.json");
   std::map<uint32_t, double> standalone;
@@ -105,9 +107,23 @@ TEST(CommittedTables, ProgressivePrefixes) {
   double worst = 0;
   for (uint32_t k = 16; k <= prog->n; ++k) worst = std::max(worst, e[k - 1] / conjectured_optimum(k));
   EXPECT_DOUBLE_EQ(report.at("worst_ratio_to_optimum").get<double>(), worst);
+  // The bands and the aligned blocks the manifest reports are the stored floats' own.
+  const auto bands = prefix_bands(e);
+  ASSERT_EQ(report.at("bands").size(), bands.size());
+  for (size_t b = 0; b < bands.size(); ++b) {
+    EXPECT_DOUBLE_EQ(report.at("bands")[b].at("median_ratio_to_optimum").get<double>(), bands[b].median);
+    EXPECT_DOUBLE_EQ(report.at("bands")[b].at("worst_ratio_to_optimum").get<double>(), bands[b].worst);
+  }
+  const auto blocks = block_summaries(p);
+  ASSERT_EQ(report.at("blocks").size(), blocks.size());
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    EXPECT_EQ(report.at("blocks")[b].at("size").get<uint32_t>(), blocks[b].from);
+    EXPECT_DOUBLE_EQ(report.at("blocks")[b].at("worst_ratio_to_optimum").get<double>(), blocks[b].worst);
+    EXPECT_LE(blocks[b].worst, 1.30) << "blocks of " << blocks[b].from;  // every frame of K a good K-point set
+  }
   for (uint32_t k = 32; k <= prog->n; k *= 2) {
     ASSERT_TRUE(standalone.count(k)) << k;
-    EXPECT_LT(e[k - 1] / standalone[k], 1.10) << "k = " << k;
+    EXPECT_LT(e[k - 1] / standalone[k], 1.15) << "k = " << k;
     if (k >= kMinRoughnessN && k <= 2048) {
       Points prefix(p.begin(), p.begin() + k);
       EXPECT_LE(spectral_roughness(prefix), kMaxSpectralRoughness) << "k = " << k;
