@@ -61,3 +61,8 @@ endif()
 # The progressive-table experiments (docs/progressive.md).
 add_executable(sbn-progressive-methods progressive_methods.cpp)
 target_link_libraries(sbn-progressive-methods PRIVATE sbn_args sbn_descent sbn_metrics sbn_sets sbn_util)
+
+# The near-linear pair sum of eq. 4 against the exact one: error and time per evaluation
+# (docs/scaling.md, made by bench/scaling.sh).
+add_executable(sbn-fast-chord fast_chord.cpp)
+target_link_libraries(sbn-fast-chord PRIVATE sbn_args sbn_descent sbn_sets sbn_util)

@@ -18,6 +18,7 @@ struct Run {
   Soa unit, grad;
   std::vector<double> len;
   uint32_t evaluations = 0, iterations = 0;
+  bool interrupted = false;
   std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
   Run(const SphereObjective& f, const SphereLbfgsSettings& s, size_t n)
       : objective(f), settings(s), unit(n), grad(n), len(n) {}
@@ -57,6 +58,10 @@ int progress(void* instance, const lbfgsfloatval_t*, const lbfgsfloatval_t*, con
   if (r.settings.on_iteration)
     r.settings.on_iteration(uint32_t(k), fx,
                             std::chrono::duration<double>(std::chrono::steady_clock::now() - r.t0).count());
+  if (r.settings.interrupt && r.settings.interrupt()) {
+    r.interrupted = true;
+    return 1;
+  }
   return 0;
 }
 
@@ -86,7 +91,9 @@ SphereLbfgsResult minimize_on_sphere(const Points& start, const SphereObjective&
   r.points.resize(n);
   const lbfgsfloatval_t* v = y.get();
   for (size_t i = 0; i < n; ++i) r.points[i] = glm::normalize(glm::dvec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]));
-  if (rc == LBFGS_SUCCESS || rc == LBFGS_STOP || rc == LBFGS_ALREADY_MINIMIZED)
+  if (run.interrupted)
+    r.stop = "interrupted";
+  else if (rc == LBFGS_SUCCESS || rc == LBFGS_STOP || rc == LBFGS_ALREADY_MINIMIZED)
     r.stop = "converged";
   else if (rc == LBFGSERR_MAXIMUMITERATION)
     r.stop = "iteration-limit";

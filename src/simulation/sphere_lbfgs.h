@@ -21,12 +21,15 @@ struct SphereLbfgsSettings {
   int past = 10;
   size_t frozen = 0;  // the first `frozen` points do not move
   std::function<void(uint32_t iteration, double f, double seconds)> on_iteration;  // if set
+  // If set and true after an iteration, the run ends there with stop "interrupted" (the caller
+  // wants to change the objective, e.g. rebuild an approximation).
+  std::function<bool()> interrupt;
 };
 
 struct SphereLbfgsResult {
   Points points;  // unit vectors
   uint32_t iterations = 0, evaluations = 0;
-  std::string stop;  // "converged", "iteration-limit" or "precision-limit"
+  std::string stop;  // "converged", "iteration-limit", "precision-limit" or "interrupted"
 };
 
 // Throws std::runtime_error naming `who` if liblbfgs fails otherwise.
