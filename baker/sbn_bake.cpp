@@ -8,6 +8,7 @@
 
 #include "cli/args.h"
 #include "cli/device_options.h"
+#include "large_structure.h"
 #include "metrics/energy.h"
 #include "metrics/structure.h"
 #include "progressive_bake.h"
@@ -37,7 +38,8 @@ const char* kHelp =
     "if its size is in SPEC (else the bake stops: nothing is dropped).\n"
     "\n"
     "  --sizes SPEC         N, A..B (doubling: 32..4096), A..B:S (step S), comma lists;\n"
-    "                       each size 2..65536\n"
+    "                       each size 2..65536; above 4096 no dynamics: the descent runs\n"
+    "                       from the random start on a near-linear pair sum (docs/scaling.md)\n"
     "  --out DIR            output directory (default tables)\n"
     "  --law L              inverse-square (default), cosine, cosine-all, chord (eq. 4's gradient)\n"
     "  --iterations K       dynamics iteration limit per candidate (default 2000)\n"
@@ -148,6 +150,18 @@ int bake(int argc, char** argv) {
                                     {"memory", settings.descent.memory}}},
                                   {"device", device.name()},
                                   {"tool_version", kVersion}};
+  // Above fast_above the descent runs on the near-linear sum: its settings are part of those
+  // sizes' settings (the smaller sizes keep the settings they were baked with).
+  auto settings_for = [&](uint32_t n) {
+    nlohmann::json j = settings_json;
+    if (n > settings.fast_above)
+      j["fast_descent"] = {{"above", settings.fast_above},
+                           {"nodes", settings.fast_sum.nodes},
+                           {"theta", settings.fast_sum.theta},
+                           {"leaf_size", settings.fast_sum.leaf_size},
+                           {"rebuild_spacings", settings.fast_rebuild_spacings}};
+    return j;
+  };
   const PrefixWeights& pw = progressive_options.weights;
   nlohmann::json progressive_json = {{"method", "progressive"},
                                      {"first_level", progressive_options.first_level},
@@ -204,7 +218,7 @@ int bake(int argc, char** argv) {
       b.command = e.command;
       tables[{e.n, e.progressive}] = b;
       current[{e.n, e.progressive}] =
-          e.tuning.value("settings", nlohmann::json()) == (e.progressive ? progressive_json : settings_json);
+          e.tuning.value("settings", nlohmann::json()) == (e.progressive ? progressive_json : settings_for(e.n));
     }
     if (!unwanted.empty())
       throw UsageError("damaged table(s) N=" + unwanted + " in " + out + " are not in --sizes; add them to --sizes " +
@@ -223,7 +237,10 @@ int bake(int argc, char** argv) {
   auto t0 = Clock::now();
   // Cost model for the time-left estimate: the all-pairs work, plus a fixed cost per size
   // (pipeline creation and shader compilation) worth about 450^2 pairs.
-  auto cost = [](uint32_t n) { return double(n) * n + 2e5; };
+  // Above fast_above the sum is near-linear: about 3000 N log2 N pair-equivalents per size.
+  auto cost = [&](uint32_t n) {
+    return n > settings.fast_above ? 3000.0 * n * std::log2(double(n)) : double(n) * n + 2e5;
+  };
   double work_total = 0, work_done = 0;
   for (uint32_t n : sizes) work_total += cost(n);
   int failures = 0;
@@ -277,7 +294,13 @@ int bake(int argc, char** argv) {
     }
     auto progress = [&](const Candidate& c) {
       double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (c.descended)
+      if (c.fast)
+        std::fprintf(stderr,
+                     "[%zu/%zu] N=%u start=%s eq.4 descent on the near-linear sum: %u iterations, %u builds, %s, "
+                     "E~%.6e (%.1fs elapsed)\n",
+                     idx + 1, sizes.size(), n, c.start.c_str(), c.descent.iterations, c.builds, c.descent.stop.c_str(),
+                     c.energy, elapsed);
+      else if (c.descended)
         std::fprintf(stderr, "[%zu/%zu] N=%u start=%s eq.4 descent: %u iterations, %s, E=%.6e (%.1fs elapsed)\n",
                      idx + 1, sizes.size(), n, c.start.c_str(), c.descent.iterations, c.descent.stop.c_str(), c.energy,
                      elapsed);
@@ -286,7 +309,10 @@ int bake(int argc, char** argv) {
                      idx + 1, sizes.size(), n, c.start.c_str(), c.qs, c.iterations, c.stop.c_str(), c.energy, elapsed);
     };
     TuneResult r = tune_size(device, n, settings, progress);
-    double fib = energy(fibonacci_points(n));
+    const bool fast = n > settings.fast_above;
+    // At the fast sizes Fibonacci's energy comes from the approximate sum (its ratio to the
+    // optimum is ~1% above the tables', far beyond the sum's error); the table's is exact.
+    double fib = fast ? energy_fast(fibonacci_points(n), settings.fast_sum) : energy(fibonacci_points(n));
     work_done += cost(n);
     double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     double left = work_done > 0 ? elapsed * (work_total - work_done) / work_done : 0;
@@ -310,7 +336,13 @@ int bake(int argc, char** argv) {
       b.table.xyz.insert(b.table.xyz.end(), {f.x, f.y, f.z});
       unit.push_back(glm::dvec3(f));
     }
-    b.table.energy = energy(unit);
+    auto tc = Clock::now();
+    b.table.energy = energy(unit);  // exact, on the stored floats: the one O(N^2) sum at the fast sizes
+    const double exact_seconds = std::chrono::duration<double>(Clock::now() - tc).count();
+    if (fast)
+      std::fprintf(stderr, "[%zu/%zu] N=%u exact E=%.9e (optimum ratio %.5f; the approximate sum said %.9e) %.1fs\n",
+                   idx + 1, sizes.size(), n, b.table.energy, b.table.energy / conjectured_optimum(n), r.best.energy,
+                   exact_seconds);
     auto ms = [](double sec) { return std::round(sec * 1000) / 1000; };
     auto descent_json = [&](const DescentResult& d) {
       return nlohmann::json{{"iterations", d.iterations}, {"evaluations", d.evaluations},   {"stop", d.stop},
@@ -325,22 +357,32 @@ int bake(int argc, char** argv) {
                           {"dynamics_energy", c.dynamics_energy},
                           {"seconds", ms(c.seconds)}};
       if (c.descended) t["descent"] = descent_json(c.descent);
+      if (c.fast) t["descent"]["builds"] = c.builds;
       tried.push_back(t);
     }
-    StructureReport st = measure_structure(unit, r.start);
+    StructureReport st = fast ? measure_structure_large(unit, r.start) : measure_structure(unit, r.start);
     const Candidate& best = r.best;
     nlohmann::json descent_stage = {{"stage", "eq4-descent"}, {"method", "lbfgs-double"}};
     descent_stage.update(descent_json(best.descent));
-    b.tuning = {{"settings", settings_json},
+    if (fast) {
+      descent_stage["method"] = "lbfgs-double-fast-sum";
+      descent_stage["builds"] = best.builds;
+      descent_stage["energy_approximate"] = best.energy;
+      descent_stage["energy"] = b.table.energy;
+      descent_stage["exact_check_seconds"] = ms(exact_seconds);
+    }
+    nlohmann::json stages = fast ? nlohmann::json::array({descent_stage})
+                                 : nlohmann::json::array({{{"stage", "paper-dynamics"},
+                                                           {"law", law_name(settings.law)},
+                                                           {"qs", best.qs},
+                                                           {"iterations", best.iterations},
+                                                           {"stop", best.stop},
+                                                           {"energy", best.dynamics_energy},
+                                                           {"seconds", ms(best.seconds)}},
+                                                          descent_stage});
+    b.tuning = {{"settings", settings_for(n)},
                 {"start", best.start},
-                {"stages", nlohmann::json::array({{{"stage", "paper-dynamics"},
-                                                   {"law", law_name(settings.law)},
-                                                   {"qs", best.qs},
-                                                   {"iterations", best.iterations},
-                                                   {"stop", best.stop},
-                                                   {"energy", best.dynamics_energy},
-                                                   {"seconds", ms(best.seconds)}},
-                                                  descent_stage})},
+                {"stages", stages},
                 {"iterations", best.iterations},
                 {"structure",
                  {{"spectral_roughness", st.roughness},
@@ -352,6 +394,7 @@ int bake(int argc, char** argv) {
                 {"seconds", ms(r.seconds)},
                 {"fibonacci_energy", fib},
                 {"candidates", tried}};
+    if (fast) b.tuning["fibonacci_energy_sum"] = "approximate";
     b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out + setting_flags;
     tables[{n, false}] = b;
     // Written after every size: an interrupted bake keeps what it finished.

@@ -49,6 +49,36 @@ TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
   TuneResult result;
   result.best.energy = INFINITY;
   double best_qs = default_qs(n, s.law);
+  if (n > s.fast_above) {
+    for (uint32_t k = 0; k < random_starts(n); ++k) {
+      Candidate c;
+      c.start = "random:" + std::to_string(s.seed + k);
+      Points start = random_points(n, s.seed + k);
+      c.stop = "skipped";
+      FastDescentSettings fs;
+      fs.descent = s.descent;
+      fs.sum = s.fast_sum;
+      fs.rebuild_spacings = s.fast_rebuild_spacings;
+      fs.exact_check = false;
+      FastDescentResult d = descend_energy_fast(start, fs);
+      c.descended = c.fast = true;
+      c.builds = d.builds;
+      c.dynamics_energy = d.energy_before;
+      c.energy = d.approx_energy_after;
+      Points final_points = std::move(d.points);
+      c.descent = d;
+      c.descent.points.clear();
+      progress(c);
+      if (c.energy < result.best.energy) {
+        result.best = c;
+        result.points = std::move(final_points);
+        result.start = start;
+      }
+      result.tried.push_back(c);
+    }
+    result.seconds = since(t0);
+    return result;
+  }
   for (uint32_t k = 0; k < random_starts(n); ++k) {
     std::string name = "random:" + std::to_string(s.seed + k);
     Points start = random_points(n, s.seed + k);

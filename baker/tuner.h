@@ -10,6 +10,7 @@
 #include "device/device.h"
 #include "sets/point_set.h"
 #include "simulation/energy_descent.h"
+#include "simulation/fast_energy_descent.h"
 #include "simulation/params.h"
 
 namespace sbn {
@@ -25,6 +26,12 @@ struct TuneSettings {
   uint64_t seed = 1;             // random starts use seeds seed, seed+1, ...
   // Stage 2: the descent of eq. 4, run on the best stage-1 set of every start.
   DescentSettings descent;
+  // Above this size there is no stage 1 (the device's all-pairs sum costs N^2 per iteration:
+  // minutes per hundred iterations at N = 16384 on lavapipe) and stage 2 runs from the random
+  // start on the near-linear pair sum (docs/scaling.md).
+  uint32_t fast_above = 4096;
+  FastChordSettings fast_sum;
+  double fast_rebuild_spacings = 1.0;
 };
 
 // Seeded random starts tried at size n: many where sets are cheap and minima many.
@@ -38,6 +45,8 @@ struct Candidate {
   double dynamics_energy = 0;  // after stage 1
   double seconds = 0;          // stage 1
   bool descended = false;      // stage 2 ran on this candidate
+  bool fast = false;           // stage 2 ran on the near-linear sum (no stage 1); energy is its own
+  uint32_t builds = 0;         // with fast: structures built
   DescentResult descent;       // stage 2 (points cleared)
   double energy = 0;           // final: after stage 2 if it ran, else after stage 1
 };
@@ -50,7 +59,8 @@ struct TuneResult {
   double seconds = 0;
 };
 
-// progress is called after each candidate's stage 1, and after each stage 2.
+// progress is called after each candidate's stage 1, and after each stage 2. Above
+// settings.fast_above, best.energy is the approximate sum's: the caller checks it exactly.
 TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& settings,
                      const std::function<void(const Candidate&)>& progress);
 
