@@ -32,7 +32,7 @@ const char* kHelp =
     "  --input FILE    points ('x y z' lines) instead of random sets\n"
     "  --seed S        seed of the random sets (default 1)\n"
     "  --nodes LIST    Chebyshev nodes per cell axis (default 8)\n"
-    "  --theta LIST    far-pair opening parameters, per mille (default 500)\n"
+    "  --theta LIST    far-pair opening parameters, per mille (default 900)\n"
     "  --leaf LIST     leaf sizes (default 64)\n"
     "  --reps R        timed evaluations per row (default 3)\n"
     "  --no-exact      skip the exact sum (errors reported as -1)\n";
@@ -68,7 +68,7 @@ int run(int argc, char** argv) {
       sets.push_back(sbn::random_points(n, seed));
   }
   const auto nodes = args.integer_list("nodes", "8", 2, 16);
-  const auto thetas = args.integer_list("theta", "500", 1, 999);
+  const auto thetas = args.integer_list("theta", "900", 1, 999);
   const auto leaves = args.integer_list("leaf", "64", 1, 1u << 20);
   const int reps = int(args.integer("reps", 3, 1, 1000));
   const bool exact = !args.has("no-exact");
