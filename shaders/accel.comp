@@ -63,17 +63,19 @@ void main() {
   precise vec3 total[MAX_TARGETS];
   precise vec3 comp[MAX_TARGETS];
   for (uint t = 0u; t < TARGETS; ++t) {
-    xi[t] = pos[min(first + t, pc.n - 1u)].xyz;
-    total[t] = vec3(0.0);
-    comp[t] = vec3(0.0);
+    uint i = min(first + t, pc.n - 1u);
+    xi[t] = pos[i].xyz;
+    // A pass split over dispatches (MAX_J_PER_DISPATCH) carries its sums in partial[].
+    total[t] = pc.j_begin > 0u ? partial[2u * i].xyz : vec3(0.0);
+    comp[t] = pc.j_begin > 0u ? partial[2u * i + 1u].xyz : vec3(0.0);
   }
 
-  // SUMMATION_PLAIN: one block spanning all j, so part[] is the plain running sum.
-  uint stride = SUMMATION == SUMMATION_PLAIN ? pc.n : BLOCK;
-  for (uint j0 = 0u; j0 < pc.n; j0 += stride) {
+  // SUMMATION_PLAIN: one block spanning this dispatch's j, so part[] is the plain running sum.
+  uint stride = SUMMATION == SUMMATION_PLAIN ? pc.j_end - pc.j_begin : BLOCK;
+  for (uint j0 = pc.j_begin; j0 < pc.j_end; j0 += stride) {
     vec3 part[MAX_TARGETS];
     for (uint t = 0u; t < TARGETS; ++t) part[t] = vec3(0.0);
-    uint j1 = SUMMATION == SUMMATION_PLAIN ? pc.n : min(j0 + BLOCK, pc.n);
+    uint j1 = SUMMATION == SUMMATION_PLAIN ? pc.j_end : min(j0 + BLOCK, pc.j_end);
     for (uint j = j0; j < j1; ++j) {
       vec3 xj = pos[j].xyz;
       for (uint t = 0u; t < TARGETS; ++t) {
@@ -95,6 +97,16 @@ void main() {
         total[t] += part[t];
       }
     }
+  }
+
+  if (pc.j_end < pc.n) {
+    for (uint t = 0u; t < TARGETS; ++t) {
+      uint i = first + t;
+      if (i >= pc.n) break;
+      partial[2u * i] = vec4(total[t], 0.0);
+      partial[2u * i + 1u] = vec4(comp[t], 0.0);
+    }
+    return;
   }
 
   for (uint t = 0u; t < TARGETS; ++t) {

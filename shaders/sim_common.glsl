@@ -15,6 +15,7 @@ layout(std430, binding = BINDING_ACCELERATIONS) buffer Accelerations { vec4 acc[
 // (steps[0] is carried over from the previous batch). atomicMax on the bits of
 // non-negative floats orders them like the floats.
 layout(std430, binding = BINDING_STEPS) buffer Steps { uint steps[]; };
+layout(std430, binding = BINDING_PARTIALS) buffer Partials { vec4 partial[]; };
 
 bool converged() {
   return pc.mode == MODE_ITERATE && uintBitsToFloat(steps[pc.slot - 1u]) < pc.tolerance;

@@ -25,7 +25,10 @@ SBN_SHADER_CONST uint BINDING_VELOCITIES = 1u;
 SBN_SHADER_CONST uint BINDING_ACCELERATIONS = 2u;
 // steps[k]: float bits of the largest displacement of iteration k-1 of a batch.
 SBN_SHADER_CONST uint BINDING_STEPS = 3u;
-SBN_SHADER_CONST uint BINDING_COUNT = 4u;
+// partial[2 i], partial[2 i + 1]: particle i's running sum and its Kahan compensation (xyz),
+// carried from one dispatch of accel.comp to the next within one all-pairs pass.
+SBN_SHADER_CONST uint BINDING_PARTIALS = 4u;
+SBN_SHADER_CONST uint BINDING_COUNT = 5u;
 
 // Specialization-constant ids. SPEC_LOCAL_SIZE is both shaders' local_size_x; the others
 // are accel.comp's.
@@ -52,6 +55,10 @@ SBN_SHADER_CONST uint MODE_INITIAL = 1u;  // initial accelerations only (velocit
 // would overrun them (gpu_simulation.cpp refuses it).
 SBN_SHADER_CONST uint MAX_TARGETS = 16u;
 SBN_SHADER_CONST uint BLOCK = 32u;  // j terms summed per partial sum, before the compensated outer sum
+// j terms one dispatch of accel.comp sums at most (a multiple of BLOCK, so splitting a pass
+// changes no bit): lavapipe silently ends an invocation's loops after 65535 iterations, and
+// one j term plus 1/BLOCK of a block each cost one.
+SBN_SHADER_CONST uint MAX_J_PER_DISPATCH = 32768u;
 // Pairs with |c|^2 <= this (closer than 1e-12 rad to each other or to the antipode) have no
 // usable axis and contribute nothing, like c = 0 (kMinSin2 in params.h, the twin's). Above it
 // every weight stays finite: 1/(theta^2 s) <= 1e36, and a term is at most 1e24.
@@ -68,6 +75,8 @@ SBN_PUSH_BLOCK(SimPush) {
   float tolerance;  // stop when the previous iteration moved nothing more than this
   float accel_cap;  // |a| <= this (1e7 D / dt^2, see acceleration_cap in params.h)
   float antipode;   // inverse square: far-side weight scaled by min(1, sin / this); 0 = off
+  uint j_begin;     // accel.comp sums the pair terms j in [j_begin, j_end) in this dispatch;
+  uint j_end;       // it updates velocities only in the dispatch that ends at n
 } SBN_PUSH_INSTANCE(pc);
 
 #undef SBN_SHADER_CONST

@@ -16,18 +16,21 @@ namespace sbn {
 namespace si = sim_interface;
 
 // The host's view of the push block must be the shaders' (std430: scalars packed in order).
-static_assert(sizeof(si::SimPush) == 40);
+static_assert(sizeof(si::SimPush) == 48);
 static_assert(offsetof(si::SimPush, n) == 0 && offsetof(si::SimPush, slot) == 4 && offsetof(si::SimPush, mode) == 8);
 static_assert(offsetof(si::SimPush, dt) == 12 && offsetof(si::SimPush, max_step) == 16 &&
               offsetof(si::SimPush, damping) == 20 && offsetof(si::SimPush, qs2) == 24);
 static_assert(offsetof(si::SimPush, tolerance) == 28 && offsetof(si::SimPush, accel_cap) == 32 &&
               offsetof(si::SimPush, antipode) == 36);
+static_assert(offsetof(si::SimPush, j_begin) == 40 && offsetof(si::SimPush, j_end) == 44);
+// A split pass keeps accel.comp's 32-term blocks whole, so it changes no bit.
+static_assert(si::MAX_J_PER_DISPATCH % si::BLOCK == 0);
 // The force laws reach accel.comp as their enum values.
 static_assert(uint32_t(Law::InverseSquare) == si::LAW_INVERSE_SQUARE && uint32_t(Law::Cosine) == si::LAW_COSINE &&
               uint32_t(Law::CosineAll) == si::LAW_COSINE_ALL && uint32_t(Law::Chord) == si::LAW_CHORD);
-// bind() takes the buffers in binding order: positions, velocities, accelerations, steps.
+// bind() takes the buffers in binding order: positions, velocities, accelerations, steps, partials.
 static_assert(si::BINDING_POSITIONS == 0 && si::BINDING_VELOCITIES == 1 && si::BINDING_ACCELERATIONS == 2 &&
-              si::BINDING_STEPS == 3 && si::BINDING_COUNT == 4);
+              si::BINDING_STEPS == 3 && si::BINDING_PARTIALS == 4 && si::BINDING_COUNT == 5);
 // The CPU twin skips the same pairs as the shader.
 static_assert(float(kMinSin2) == si::MIN_S2);
 
@@ -51,29 +54,30 @@ uint32_t local_size_for(uint32_t items) {
 }
 // lavapipe (gallivm) silently ends an invocation's loops once they have run 65535 iterations
 // in all (LP_MAX_TGSI_LOOP_ITERATIONS; found in the renderer, docs/rendering.md). accel.comp
-// loops N + N/32 times per invocation (its per-target loops are unrolled), so larger N would
-// sum only part of the pairs. Measured: device and twin agree to 1.6e-7 at N = 16384.
-uint32_t checked_n(const Device& device, size_t n) {
-  constexpr size_t kLavapipeMaxN = 63000;
-  if (device.is_lavapipe() && n > kLavapipeMaxN)
-    throw std::invalid_argument("N = " + std::to_string(n) + " is above " + std::to_string(kLavapipeMaxN) +
-                                ", where lavapipe would cut the all-pairs loop short (it ends shader loops after "
-                                "65535 iterations); use another device (--device)");
-  return uint32_t(n);
+// therefore sums at most MAX_J_PER_DISPATCH pair terms per dispatch and carries its sums to
+// the next dispatch (chunk_pairs), on every device.
+uint32_t checked_chunk(uint32_t j_per_dispatch) {
+  if (j_per_dispatch == 0) return si::MAX_J_PER_DISPATCH;
+  if (j_per_dispatch % si::BLOCK || j_per_dispatch > si::MAX_J_PER_DISPATCH)
+    throw std::logic_error("pair terms per dispatch must be a multiple of " + std::to_string(si::BLOCK) + " up to " +
+                           std::to_string(si::MAX_J_PER_DISPATCH) + ", not " + std::to_string(j_per_dispatch));
+  return j_per_dispatch;
 }
 
 }  // namespace
 
 GpuSimulation::GpuSimulation(const Device& device, const SimParams& params, const Points& start,
-                             uint32_t iterations_per_submit, Summation summation)
-    : GpuSimulation(device, set_up_run(params, start), iterations_per_submit, summation) {}
+                             uint32_t iterations_per_submit, Summation summation, uint32_t j_per_dispatch)
+    : GpuSimulation(device, set_up_run(params, start), iterations_per_submit, summation, j_per_dispatch) {}
 
-// Every member from n_ on may rely on a valid setup: set_up_run() has run, and checked_n()
+// Every member from n_ on may rely on a valid setup: set_up_run() has run, and checked_chunk()
 // runs before the first buffer.
-GpuSimulation::GpuSimulation(const Device& device, RunSetup setup, uint32_t iterations_per_submit, Summation summation)
+GpuSimulation::GpuSimulation(const Device& device, RunSetup setup, uint32_t iterations_per_submit, Summation summation,
+                             uint32_t j_per_dispatch)
     : device_(device),
       p_(setup.params),
-      n_(checked_n(device, setup.start.size())),
+      n_(uint32_t(setup.start.size())),
+      j_chunk_(checked_chunk(j_per_dispatch)),
       batch_(std::max(1u, iterations_per_submit)),
       qs_(setup.qs),
       antipode_(setup.antipode),
@@ -84,6 +88,7 @@ GpuSimulation::GpuSimulation(const Device& device, RunSetup setup, uint32_t iter
       vel_(device, sizeof(float) * 4 * n_),
       acc_(device, sizeof(float) * 4 * n_),
       steps_(device, sizeof(uint32_t) * (batch_ + 1)),
+      partials_(device, sizeof(float) * 8 * n_),
       move_(device, sbn_move_spv, sizeof(sbn_move_spv), si::BINDING_COUNT, sizeof(Push),
             {{si::SPEC_LOCAL_SIZE, move_local_}}),
       accel_(device, sbn_accel_spv, sizeof(sbn_accel_spv), si::BINDING_COUNT, sizeof(Push),
@@ -96,8 +101,8 @@ GpuSimulation::GpuSimulation(const Device& device, RunSetup setup, uint32_t iter
       timestamps_(device, 2),
       carried_step_(std::numeric_limits<float>::infinity()),
       start_report_(setup.report) {
-  move_.bind({&pos_, &vel_, &acc_, &steps_});
-  accel_.bind({&pos_, &vel_, &acc_, &steps_});
+  move_.bind({&pos_, &vel_, &acc_, &steps_, &partials_});
+  accel_.bind({&pos_, &vel_, &acc_, &steps_, &partials_});
   float* x = pos_.as<float>();
   for (uint32_t i = 0; i < n_; ++i) {
     x[4 * i + 0] = float(setup.start[i].x);
@@ -118,7 +123,18 @@ GpuSimulation::Push GpuSimulation::push(uint32_t slot, uint32_t mode) const {
           .qs2 = float(qs_ * qs_),
           .tolerance = float(p_.tolerance),
           .accel_cap = float(std::min(acceleration_cap(p_), 1e30)),
-          .antipode = float(antipode_)};
+          .antipode = float(antipode_),
+          .j_begin = 0,
+          .j_end = n_};
+}
+
+void GpuSimulation::record_accel(Push pc) {
+  for (uint32_t j = 0; j < n_; j += j_chunk_) {
+    pc.j_begin = j;
+    pc.j_end = std::min(n_, j + j_chunk_);
+    cmd_.dispatch(accel_, accel_groups(), &pc);
+    if (pc.j_end < n_) cmd_.barrier();
+  }
 }
 
 uint32_t GpuSimulation::move_groups() const { return (n_ + move_local_ - 1) / move_local_; }
@@ -129,8 +145,7 @@ uint32_t GpuSimulation::accel_groups() const {
 
 void GpuSimulation::record_initial() {
   cmd_.begin();
-  Push pc = push(1, si::MODE_INITIAL);
-  cmd_.dispatch(accel_, accel_groups(), &pc);
+  record_accel(push(1, si::MODE_INITIAL));
   cmd_.submit_and_wait();
 }
 
@@ -150,7 +165,7 @@ RunResult GpuSimulation::run(uint32_t iterations) {
       Push pc = push(k + 1, si::MODE_ITERATE);
       cmd_.dispatch(move_, move_groups(), &pc);
       cmd_.barrier();
-      cmd_.dispatch(accel_, accel_groups(), &pc);
+      record_accel(pc);
       cmd_.barrier();
     }
     timestamps_.write(cb, 1);

@@ -35,8 +35,10 @@ class GpuSimulation : public Simulation {
   // set_up_run() and the device's limits first, so bad parameters or starts throw before
   // any buffer or pipeline exists (degenerate starts are jittered). Then uploads the start
   // and computes the initial accelerations (velocities start at 0).
+  // j_per_dispatch: pair terms accel.comp sums per dispatch (0: MAX_J_PER_DISPATCH; tests
+  // force small values to exercise a split pass); a multiple of BLOCK, else std::logic_error.
   GpuSimulation(const Device& device, const SimParams& params, const Points& start, uint32_t iterations_per_submit = 64,
-                Summation summation = Summation::BlockedKahan);
+                Summation summation = Summation::BlockedKahan, uint32_t j_per_dispatch = 0);
   RunResult run(uint32_t iterations) override;
   Points positions() const override;
   std::vector<glm::dvec3> accelerations() const override;
@@ -55,18 +57,20 @@ class GpuSimulation : public Simulation {
   // register pressure GPU-sized. The result is bit-identical either way: each particle's
   // sum runs over j in the same order.
   static uint32_t targets_for(const Device& device) { return device.is_lavapipe() ? 16 : 8; }
-  GpuSimulation(const Device& device, RunSetup setup, uint32_t iterations_per_submit, Summation summation);
+  GpuSimulation(const Device& device, RunSetup setup, uint32_t iterations_per_submit, Summation summation,
+                uint32_t j_per_dispatch);
   void record_initial();
+  void record_accel(Push pc);  // the all-pairs pass, split into dispatches of j_chunk_ terms
   Push push(uint32_t slot, uint32_t mode) const;
   uint32_t move_groups() const;
   uint32_t accel_groups() const;
 
   const Device& device_;
   SimParams p_;
-  uint32_t n_, batch_;
+  uint32_t n_, j_chunk_, batch_;
   double qs_, antipode_;
   uint32_t targets_, move_local_, accel_local_;
-  Buffer pos_, vel_, acc_, steps_;
+  Buffer pos_, vel_, acc_, steps_, partials_;
   ComputePipeline move_, accel_;
   Commands cmd_;
   Timestamps timestamps_;

@@ -150,11 +150,12 @@ TEST_F(ExceptionSafety, ComputePipeline) {
             6);
 }
 
-// Four buffers, two pipelines, the commands and the timestamps, in one constructor.
+// Five buffers (positions, velocities, accelerations, steps, partial sums), two pipelines,
+// the commands and the timestamps, in one constructor.
 TEST_F(ExceptionSafety, GpuSimulation) {
   const Points start = random_points(64, 1);
   const int calls = expect_no_leak_at_any_failure([&](const Device& d) { GpuSimulation sim(d, SimParams{}, start); });
-  EXPECT_EQ(calls, 4 * 4 + 2 * 6 + 2 + 1);
+  EXPECT_EQ(calls, 5 * 4 + 2 * 6 + 2 + 1);
 }
 
 // The device's own constructor: what it leaves alive is reported when the instance goes.

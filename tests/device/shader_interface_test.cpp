@@ -59,9 +59,10 @@ std::vector<uint32_t> compile(const std::string& source) {
 
 TEST(SimPush, HasTheOffsetsTheShadersRead) {
   using P = sim_interface::SimPush;
-  const std::vector<uint32_t> host = {
-      offsetof(P, n),       offsetof(P, slot), offsetof(P, mode),      offsetof(P, dt),        offsetof(P, max_step),
-      offsetof(P, damping), offsetof(P, qs2),  offsetof(P, tolerance), offsetof(P, accel_cap), offsetof(P, antipode)};
+  const std::vector<uint32_t> host = {offsetof(P, n),        offsetof(P, slot),      offsetof(P, mode),
+                                      offsetof(P, dt),       offsetof(P, max_step),  offsetof(P, damping),
+                                      offsetof(P, qs2),      offsetof(P, tolerance), offsetof(P, accel_cap),
+                                      offsetof(P, antipode), offsetof(P, j_begin),   offsetof(P, j_end)};
   EXPECT_EQ(push_block_offsets(sbn_accel_spv, sizeof(sbn_accel_spv)), host);
   EXPECT_EQ(push_block_offsets(sbn_move_spv, sizeof(sbn_move_spv)), host);
 }

@@ -26,11 +26,8 @@ Points run_default(const Device& device, uint32_t n, uint64_t seed, RunResult* r
   return sim.positions();
 }
 
-TEST_F(Simulation, LavapipeRefusesNWhereItsLoopLimitWouldCutTheSumShort) {
-  if (!device().is_lavapipe()) GTEST_SKIP() << "lavapipe only";
-  EXPECT_THROW(GpuSimulation(device(), SimParams{}, random_points(63001, 1)), std::invalid_argument);
-  EXPECT_NO_THROW(GpuSimulation(device(), SimParams{}, random_points(4096, 1)));
-}
+// lavapipe's loop limit no longer bounds N: the all-pairs pass is split over dispatches
+// (GpuSplit.SplitPassChangesNoBit in twin_agreement_test.cpp).
 
 // make_simulation() is only a switch: each engine gives the bits its own class gives, and
 // both refuse bad parameters and starts the same way (before any device buffer exists).

@@ -50,6 +50,28 @@ INSTANTIATE_TEST_SUITE_P(Laws, TwinAgreement,
                            return law + "_N" + std::to_string(std::get<1>(info.param));
                          });
 
+// The all-pairs pass split over dispatches (as above MAX_J_PER_DISPATCH pair terms, forced
+// here with 64-term dispatches, so 256 points take 4) gives the same bits as one dispatch:
+// forces at the start and positions after 20 iterations, for every law.
+class GpuSplit : public test::VulkanTest {};
+
+TEST_F(GpuSplit, SplitPassChangesNoBit) {
+  for (Law law : {Law::InverseSquare, Law::Cosine, Law::CosineAll, Law::Chord}) {
+    SimParams params;
+    params.law = law;
+    params.qs = 3.0;
+    params.tolerance = 0;
+    Points start = random_points(250, 11);  // not a multiple of the dispatch size
+    GpuSimulation whole(device(), params, start, 8), split(device(), params, start, 8, Summation::BlockedKahan, 64);
+    EXPECT_EQ(whole.accelerations(), split.accelerations()) << law_name(law);
+    whole.run(20);
+    split.run(20);
+    EXPECT_EQ(whole.positions(), split.positions()) << law_name(law);
+  }
+  SimParams params;
+  EXPECT_THROW(GpuSimulation(device(), params, random_points(64, 1), 8, Summation::BlockedKahan, 48), std::logic_error);
+}
+
 class TwinRun : public test::VulkanTest {};
 
 TEST_F(TwinRun, FullRunReachesTheSameEnergy) {
