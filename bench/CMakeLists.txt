@@ -72,3 +72,7 @@ target_link_libraries(sbn-progressive-methods PRIVATE sbn_args sbn_descent sbn_m
 add_executable(sbn-pipeline-cost pipeline_cost.cpp)
 target_link_libraries(sbn-pipeline-cost PRIVATE sbn_device sbn_table_writer sbn_args)
 target_compile_definitions(sbn-pipeline-cost PRIVATE SBN_GLSLANG="$<TARGET_FILE:Vulkan::glslangValidator>")
+# The near-linear pair sum of eq. 4 against the exact one: error and time per evaluation
+# (docs/scaling.md, made by bench/scaling.sh).
+add_executable(sbn-fast-chord fast_chord.cpp)
+target_link_libraries(sbn-fast-chord PRIVATE sbn_args sbn_descent sbn_sets sbn_util)
