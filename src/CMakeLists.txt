@@ -1,6 +1,6 @@
 # Libraries, one per part of the architecture. Only device/ and simulation/ know Vulkan.
 add_library(sbn_util STATIC util/atomic_file.cpp util/directory_lock.cpp util/directory_swap.cpp util/fault_point.cpp
-            util/hex.cpp util/read_file.cpp)
+            util/hex.cpp util/json_guard.cpp util/read_file.cpp)
 target_include_directories(sbn_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(sbn_sets STATIC sets/basic_sets.cpp sets/point_file.cpp)

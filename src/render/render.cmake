@@ -10,6 +10,8 @@
 # registry (variants.cpp) lists them and includes the same headers on the C++ side.
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
+find_package(PNG REQUIRED)   # texture decoding: libpng and libjpeg-turbo, not stb_image
+find_package(JPEG REQUIRED)
 find_path(SBN_STB_INCLUDE_DIR stb_image_write.h PATH_SUFFIXES stb)
 if(NOT SBN_STB_INCLUDE_DIR)
   message(FATAL_ERROR "render: stb_image_write.h not found (install libstb-dev)")
@@ -24,12 +26,12 @@ file(MAKE_DIRECTORY ${SBN_RENDER_GEN}/spv ${SBN_RENDER_GEN}/tables ${SBN_RENDER_
 
 # ---- the part without Vulkan: scenes, glTF, BVH, images, SSIM, sky ----
 add_library(sbn_render_core STATIC
-  render/scene.cpp render/gltf.cpp render/bvh.cpp render/features.cpp
-  render/image.cpp render/image_check.cpp render/ssim.cpp render/sky.cpp render/reference.cpp
+  render/scene.cpp render/gltf_reader.cpp render/gltf_files.cpp render/gltf_writer.cpp render/image_decode.cpp render/bvh.cpp render/features.cpp
+  render/image.cpp render/ssim.cpp render/sky.cpp render/reference.cpp
   render/output_pair.cpp)
 target_include_directories(sbn_render_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${SBN_STB_INCLUDE_DIR})
 target_link_libraries(sbn_render_core PUBLIC sbn_util glm::glm
-                      PRIVATE TinyGLTF::TinyGLTF OpenEXR::OpenEXR nlohmann_json::nlohmann_json)
+                      PRIVATE TinyGLTF::TinyGLTF OpenEXR::OpenEXR PNG::PNG JPEG::JPEG nlohmann_json::nlohmann_json)
 
 # ---- the tables ----
 # The file stem of a table: sbn::table_name (src/tables/table.h) is the rule, "<set>_<N>" with

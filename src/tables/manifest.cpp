@@ -21,6 +21,7 @@
 #include "util/directory_lock.h"
 #include "util/directory_swap.h"
 #include "util/hex.h"
+#include "util/json_guard.h"
 
 namespace sbn {
 
@@ -201,6 +202,8 @@ uint64_t whole(const json& obj, const char* key, const std::string& where, uint6
 // Throws std::runtime_error without the path (callers add it where needed).
 Manifest parse_manifest(const std::string& bytes) {
   Manifest m;
+  // Before the parser: a deeply nested file must not reach nlohmann's recursive copies.
+  if (std::string deep = json_depth_problem(bytes); !deep.empty()) throw std::runtime_error(deep);
   try {
     // A repeated key would silently keep the last value: refuse it.
     std::vector<std::set<std::string>> keys;

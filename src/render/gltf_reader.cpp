@@ -2,21 +2,24 @@
 
 #include <tiny_gltf.h>
 
+#include <fcntl.h>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string_view>
 #include <tuple>
 
-#include "render/image.h"
-#include "render/image_check.h"
-#include "util/atomic_file.h"
+#include "render/gltf_files.h"
+#include "render/image_decode.h"
+#include "util/json_guard.h"
 
 namespace sbn::render {
 
@@ -27,14 +30,6 @@ std::string one_line(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
   return s;
-}
-
-bool ends_with(const std::string& s, const char* suffix) {
-  size_t n = std::strlen(suffix);
-  if (s.size() < n) return false;
-  for (size_t i = 0; i < n; ++i)
-    if (std::tolower(static_cast<unsigned char>(s[s.size() - n + i])) != suffix[i]) return false;
-  return true;
 }
 
 // ---- reading ----
@@ -171,9 +166,13 @@ Texture convert_image(const Reader& r, const tinygltf::Image& img, const tinyglt
   return t;
 }
 
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
 struct Loader {
   Reader r;
+  const GltfLoadOptions& limits;
   Scene scene;
+  uint64_t instances = 0;
   std::map<int, int> texture_of_gltf;   // glTF texture index -> Scene texture
   std::map<int, uint32_t> material_of;  // glTF material (-1: none) -> Scene material
 
@@ -202,6 +201,9 @@ struct Loader {
       if (pbr.baseColorFactor.size() == 4)
         mat.base_color = glm::vec4(float(pbr.baseColorFactor[0]), float(pbr.baseColorFactor[1]),
                                    float(pbr.baseColorFactor[2]), float(pbr.baseColorFactor[3]));
+      for (int c = 0; c < 4; ++c)
+        if (!std::isfinite(mat.base_color[c]) || mat.base_color[c] < 0.0f)
+          r.fail("material " + std::to_string(gltf_material) + ": baseColorFactor is negative or not finite");
       if (pbr.baseColorTexture.index >= 0) mat.texture = texture(pbr.baseColorTexture.index);
     }
     uint32_t id = scene.add_material(mat);
@@ -235,6 +237,8 @@ struct Loader {
       if (it == prim.attributes.end()) r.fail("textured primitive without " + name);
       uv = r.floats(it->second, 2, name.c_str());
       if (uv.size() / 2 != vcount) r.fail(name + " count differs from POSITION");
+      for (float f : uv)
+        if (!std::isfinite(f)) r.fail(name + " holds a value that is not finite");
     }
     std::vector<uint32_t> idx;
     if (prim.indices >= 0) {
@@ -258,6 +262,9 @@ struct Loader {
           tris.insert(tris.end(), {idx[i - 1], idx[i - 2], idx[i]});
       }
     }
+    if (scene.triangle_count() + tris.size() / 3 > limits.max_triangles)
+      r.fail("the scene instances more than " + std::to_string(limits.max_triangles) +
+             " triangles (the limit; --max-triangles raises it)");
     Scene local;
     for (size_t t = 0; t + 2 < tris.size(); t += 3) {
       glm::vec3 p[3], n[3];
@@ -283,8 +290,14 @@ struct Loader {
   void node(int index, const glm::mat4& parent, int depth) {
     if (index < 0 || index >= int(r.model.nodes.size())) r.fail("bad node index");
     if (depth > 256) r.fail("node hierarchy too deep (a cycle?)");
+    if (++instances > limits.max_instances)  // a DAG (each node listing the next twice) doubles them per level
+      r.fail("the node tree has more than " + std::to_string(limits.max_instances) +
+             " node instances (the limit; --max-instances raises it)");
     const tinygltf::Node& n = r.model.nodes[size_t(index)];
     glm::mat4 xf = parent * node_matrix(n);
+    for (int c = 0; c < 4; ++c)
+      if (!finite(glm::vec3(xf[c])) || !std::isfinite(xf[c][3]))
+        r.fail("node " + std::to_string(index) + " has a transform that is not finite");
     if (n.mesh >= 0) {
       if (n.mesh >= int(r.model.meshes.size())) r.fail("bad mesh index");
       for (const auto& prim : r.model.meshes[size_t(n.mesh)].primitives) primitive(prim, xf);
@@ -295,6 +308,7 @@ struct Loader {
       c.position = glm::vec3(xf * glm::vec4(0, 0, 0, 1));
       c.forward = glm::normalize(glm::vec3(xf * glm::vec4(0, 0, -1, 0)));
       c.up = glm::normalize(glm::vec3(xf * glm::vec4(0, 1, 0, 0)));
+      if (!finite(c.position) || !finite(c.forward) || !finite(c.up)) r.fail("the camera's placement is not finite");
       c.yfov = float(r.model.cameras[size_t(n.camera)].perspective.yfov);
       if (!(c.yfov > 0.0f && c.yfov < 3.1f)) r.fail("camera yfov out of range");
       scene.camera = c;
@@ -307,48 +321,211 @@ struct Loader {
 
 namespace {
 
-// tinygltf's own decoder, behind two checks: the image's buffer view lies inside its buffer
-// (tinygltf 2.7.0 passes &buffer.data[byteOffset] and byteLength unchecked, so a crafted
-// view made stb read past the buffer), and render/image_check.h. user_data is the model
-// being loaded; its buffers and views are parsed before the images.
-bool load_checked_image(tinygltf::Image* image, const int index, std::string* err, std::string* warn, int width,
-                        int height, const unsigned char* bytes, int size, void* user_data) {
-  const auto& model = *static_cast<const tinygltf::Model*>(user_data);
+// What tinygltf's callbacks share: the folder URIs resolve in, the first refusal (tinygltf
+// would report it as "File not found", or only warn for an image), and the limits.
+struct LoadContext {
+  const AssetFolder* folder;
+  std::string base_prefix;  // what tinygltf puts before each URI: the model's folder and '/'
+  const GltfLoadOptions* options;
+  const tinygltf::Model* model;
   std::string problem;
-  if (image->bufferView >= 0) {
-    const tinygltf::BufferView& v = model.bufferViews.at(size_t(image->bufferView));  // tinygltf checked the index
-    size_t end = 0;
-    if (v.buffer < 0 || size_t(v.buffer) >= model.buffers.size() ||
-        __builtin_add_overflow(v.byteOffset, v.byteLength, &end) || end > model.buffers[size_t(v.buffer)].data.size())
-      problem = "buffer view runs past its buffer";
+  void refuse(const std::string& why) {
+    if (problem.empty()) problem = why;
   }
-  if (problem.empty()) problem = image_problem(bytes, size > 0 ? size_t(size) : 0);
-  if (!problem.empty()) {
-    if (err) *err += "image " + std::to_string(index) + ": " + problem + "\n";
+};
+
+// tinygltf joins its base directory (the model's canonical folder) and the %-decoded URI,
+// then tries "./URI" as well: that second try (the working directory) finds nothing.
+bool uri_of(const LoadContext& c, const std::string& joined, std::string* uri) {
+  if (joined.compare(0, c.base_prefix.size(), c.base_prefix) != 0) return false;
+  *uri = joined.substr(c.base_prefix.size());
+  return true;
+}
+
+bool file_exists(const std::string& joined, void* user) {
+  auto& c = *static_cast<LoadContext*>(user);
+  std::string uri;
+  if (!uri_of(c, joined, &uri)) return false;
+  try {
+    return c.folder->exists(uri);
+  } catch (const std::exception& e) {
+    c.refuse(e.what());
     return false;
   }
-  return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, nullptr);  // default options
+}
+
+std::string expand_file_path(const std::string& path, void*) { return path; }  // no ~ or $VAR
+
+bool read_whole_file(std::vector<unsigned char>* out, std::string* err, const std::string& joined, void* user) {
+  auto& c = *static_cast<LoadContext*>(user);
+  std::string uri;
+  try {
+    if (!uri_of(c, joined, &uri)) throw std::runtime_error("'" + joined + "' is outside the model's folder");
+    *out = c.folder->read(uri);
+    return true;
+  } catch (const std::exception& e) {
+    c.refuse(e.what());
+    if (err) *err += e.what();
+    return false;
+  }
+}
+
+bool write_whole_file(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err += "the loader writes no files";
+  return false;
+}
+
+bool file_size(size_t* size, std::string* err, const std::string& joined, void* user) {
+  std::vector<unsigned char> bytes;
+  if (!read_whole_file(&bytes, err, joined, user)) return false;
+  *size = bytes.size();
+  return true;
+}
+
+// tinygltf 2.8 and later also ask for a file's size first (Debian 13 has 2.9.5).
+template <class Callbacks>
+void set_size_callback(Callbacks& fs) {
+  if constexpr (requires { fs.GetFileSizeInBytes = &file_size; }) fs.GetFileSizeInBytes = &file_size;
+}
+
+// The image decoder for tinygltf: libpng / libjpeg-turbo (render/image_decode.h) behind a
+// range check of the image's buffer view (tinygltf 2.7.0 passes &buffer.data[byteOffset]
+// and byteLength unchecked). Its buffers and views are parsed before the images.
+bool load_image(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+                const unsigned char* bytes, int size, void* user) {
+  auto& c = *static_cast<LoadContext*>(user);
+  const tinygltf::Model& model = *c.model;
+  try {
+    if (image->bufferView >= 0) {
+      const tinygltf::BufferView& v = model.bufferViews.at(size_t(image->bufferView));  // tinygltf checked the index
+      size_t end = 0;
+      if (v.buffer < 0 || size_t(v.buffer) >= model.buffers.size() ||
+          __builtin_add_overflow(v.byteOffset, v.byteLength, &end) || end > model.buffers[size_t(v.buffer)].data.size())
+        throw std::runtime_error("buffer view runs past its buffer");
+    }
+    DecodedImage d = decode_image(bytes, size > 0 ? size_t(size) : 0, c.options->max_pixels);
+    image->width = int(d.width);
+    image->height = int(d.height);
+    image->component = d.components;
+    image->bits = d.bits;
+    image->pixel_type = d.bits == 16 ? TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT : TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    image->image = std::move(d.pixels);
+    return true;
+  } catch (const std::exception& e) {
+    const std::string why = "image " + std::to_string(index) + ": " + e.what();
+    c.refuse(why);
+    if (err) *err += why + "\n";
+    return false;
+  }
+}
+
+// Checks of the JSON before tinygltf parses it: the nesting depth (its value conversion
+// recurses once per level), sizes and offsets that must be whole and not negative
+// (tinygltf reads -8 as a huge unsigned value or as 0), declared buffer sizes and the
+// length of data: URIs against the file limit.
+std::string json_problem(std::string_view text, const GltfLoadOptions& o) {
+  if (std::string deep = json_depth_problem(text); !deep.empty()) return deep;
+  const nlohmann::json j = nlohmann::json::parse(text.begin(), text.end(), nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return "";  // tinygltf names the syntax error
+  std::string problem;
+  auto each = [&](const char* array, auto check) {
+    auto it = j.find(array);
+    if (it == j.end() || !it->is_array()) return;
+    for (size_t i = 0; i < it->size() && problem.empty(); ++i)
+      if ((*it)[i].is_object()) check((*it)[i], std::string(array) + "[" + std::to_string(i) + "]");
+  };
+  auto whole = [&](const nlohmann::json& e, const std::string& where, std::initializer_list<const char*> keys) {
+    for (const char* k : keys) {
+      auto f = e.find(k);
+      if (f == e.end() || !problem.empty()) continue;
+      if (!f->is_number_unsigned() && !(f->is_number_integer() && f->get<int64_t>() >= 0))
+        problem = where + "." + k + " must be a whole number, not negative: " + f->dump();
+    }
+  };
+  auto data_uri = [&](const nlohmann::json& e, const std::string& where) {
+    auto u = e.find("uri");
+    if (u == e.end() || !u->is_string() || !problem.empty()) return;
+    const std::string& s = u->get_ref<const std::string&>();
+    if (s.rfind("data:", 0) == 0 && s.size() / 4 * 3 > o.max_file_bytes)
+      problem = where + ": its data: URI holds about " + std::to_string(s.size() / 4 * 3) +
+                " bytes, more than the limit of " + std::to_string(o.max_file_bytes) + " (--max-file-bytes)";
+  };
+  each("buffers", [&](const nlohmann::json& e, const std::string& where) {
+    whole(e, where, {"byteLength"});
+    auto n = e.find("byteLength");
+    if (problem.empty() && n != e.end() && n->get<uint64_t>() > o.max_file_bytes)
+      problem = where + " declares " + n->dump() + " bytes, more than the limit of " +
+                std::to_string(o.max_file_bytes) + " (--max-file-bytes)";
+    data_uri(e, where);
+  });
+  each("bufferViews", [&](const nlohmann::json& e, const std::string& w) {
+    whole(e, w, {"byteOffset", "byteLength", "byteStride"});
+  });
+  each("accessors", [&](const nlohmann::json& e, const std::string& w) { whole(e, w, {"byteOffset", "count"}); });
+  each("images", data_uri);
+  return problem;
+}
+
+uint32_t le32(const unsigned char* p) {
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
 }
 
 }  // namespace
 
-Scene load_gltf(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": cannot open file");
-  tinygltf::TinyGLTF gltf;
+Scene load_gltf(const std::string& path, const GltfLoadOptions& options) {
+  auto fail = [&](const std::string& what) { return std::runtime_error(path + ": " + one_line(what)); };
+  int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);  // O_NONBLOCK: a FIFO must not hang us
+  if (fd < 0) throw fail("cannot open file");
+  std::vector<unsigned char> bytes;
+  try {
+    bytes = read_open_file(fd, std::min<uint64_t>(options.max_file_bytes, UINT32_MAX), "the file");
+  } catch (const std::exception& e) {
+    throw fail(e.what());
+  }
+  // GLB by its magic number (tinygltf checks the rest); the JSON chunk is checked like a .gltf.
+  const bool glb = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+  std::string_view json(reinterpret_cast<const char*>(bytes.data()), bytes.size());
+  if (glb) {
+    if (bytes.size() < 20 || le32(&bytes[16]) != 0x4E4F534Au || le32(&bytes[12]) > bytes.size() - 20)
+      throw fail("not a readable glTF file (a GLB without a whole JSON chunk)");
+    json = json.substr(20, le32(&bytes[12]));
+  }
+  if (std::string problem = json_problem(json, options); !problem.empty()) throw fail(problem);
+
+  const std::string model_dir = std::filesystem::path(path).parent_path().string();
+  std::unique_ptr<AssetFolder> folder;
+  try {
+    folder = std::make_unique<AssetFolder>(options.asset_root, model_dir, options.max_file_bytes);
+  } catch (const std::exception& e) {
+    throw fail(e.what());
+  }
   tinygltf::Model model;
-  gltf.SetImageLoader(load_checked_image, &model);
+  LoadContext ctx{
+      folder.get(), folder->model_folder() == "/" ? "/" : folder->model_folder() + "/", &options, &model, {}};
+  tinygltf::FsCallbacks fs{};
+  fs.FileExists = file_exists;
+  fs.ExpandFilePath = expand_file_path;
+  fs.ReadWholeFile = read_whole_file;
+  fs.WriteWholeFile = write_whole_file;
+  fs.user_data = &ctx;
+  set_size_callback(fs);
+  tinygltf::TinyGLTF gltf;
+  gltf.SetFsCallbacks(fs);
+  gltf.SetImageLoader(load_image, &ctx);
   std::string err, warn;
   bool ok = false;
   try {
-    ok = ends_with(path, ".glb") ? gltf.LoadBinaryFromFile(&model, &err, &warn, path)
-                                 : gltf.LoadASCIIFromFile(&model, &err, &warn, path);
+    ok =
+        glb ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(), unsigned(bytes.size()),
+                                        folder->model_folder())
+            : gltf.LoadASCIIFromString(&model, &err, &warn, json.data(), unsigned(json.size()), folder->model_folder());
   } catch (const std::exception& e) {
     // tinygltf 2.9.5 (Debian 13) lets std::out_of_range escape on some malformed files.
-    throw std::runtime_error(path + ": not a readable glTF file (" + one_line(e.what()) + ")");
+    throw fail("not a readable glTF file (" + std::string(e.what()) + ")");
   }
-  if (!ok) throw std::runtime_error(path + ": not a readable glTF file (" + one_line(err.empty() ? warn : err) + ")");
-  Loader l{Reader{model, path}, {}, {}, {}};
+  if (!ctx.problem.empty()) throw fail(ctx.problem);  // a refused URI or image, even one tinygltf only warned about
+  if (!ok) throw fail("not a readable glTF file (" + (err.empty() ? warn : err) + ")");
+  Loader l{Reader{model, path}, options, {}, 0, {}, {}};
   if (!model.scenes.empty()) {
     int s = model.defaultScene >= 0 && model.defaultScene < int(model.scenes.size()) ? model.defaultScene : 0;
     for (int n : model.scenes[size_t(s)].nodes) l.node(n, glm::mat4(1.0f), 0);
@@ -360,198 +537,8 @@ Scene load_gltf(const std::string& path) {
     for (size_t i = 0; i < model.nodes.size(); ++i)
       if (!child[i]) l.node(int(i), glm::mat4(1.0f), 0);
   }
-  if (l.scene.triangle_count() == 0) throw std::runtime_error(path + ": the scene has no triangles");
+  if (l.scene.triangle_count() == 0) throw fail("the scene has no triangles");
   return std::move(l.scene);
-}
-
-// ---- writing ----
-
-namespace {
-
-struct BinWriter {
-  std::string bytes;
-  nlohmann::json views = nlohmann::json::array(), accessors = nlohmann::json::array();
-  int view(const void* data, size_t size, int target) {
-    while (bytes.size() % 4) bytes.push_back('\0');
-    nlohmann::json v = {{"buffer", 0}, {"byteOffset", bytes.size()}, {"byteLength", size}};
-    if (target) v["target"] = target;
-    bytes.append(static_cast<const char*>(data), size);
-    views.push_back(v);
-    return int(views.size() - 1);
-  }
-  int accessor(int view, int component, size_t count, const char* type, nlohmann::json extra = {}) {
-    nlohmann::json a = {{"bufferView", view}, {"componentType", component}, {"count", count}, {"type", type}};
-    for (auto& [k, v] : extra.items()) a[k] = v;
-    accessors.push_back(a);
-    return int(accessors.size() - 1);
-  }
-};
-
-std::string png_bytes(const Texture& t) {
-  std::vector<uint8_t> px(size_t(t.width) * t.height * 4);
-  for (size_t i = 0; i < t.rgba8.size(); ++i)
-    for (int k = 0; k < 4; ++k) px[4 * i + size_t(k)] = uint8_t(t.rgba8[i] >> (8 * k));
-  return encode_png_rgba8(t.width, t.height, px);
-}
-
-}  // namespace
-
-void write_gltf(const Scene& scene, const std::string& path) {
-  SceneParts parts;
-  parts.materials = scene.materials;
-  parts.textures = scene.textures;
-  parts.camera = scene.camera;
-  ScenePart p;
-  p.name = "mesh";
-  p.mesh = scene;
-  p.mesh.materials.clear();
-  p.mesh.textures.clear();
-  parts.parts.push_back(std::move(p));
-  write_gltf(parts, path);
-}
-
-void write_gltf(const SceneParts& scene, const std::string& path) {
-  const bool glb = ends_with(path, ".glb");
-  std::filesystem::path fs_path(path);
-  const std::string stem = fs_path.stem().string();
-  BinWriter bin;
-  nlohmann::json j;
-  j["asset"] = {{"version", "2.0"}, {"generator", "sbn-make-scene"}};
-  nlohmann::json meshes = nlohmann::json::array(), nodes = nlohmann::json::array(), roots = nlohmann::json::array();
-  for (const ScenePart& part : scene.parts) {
-    nlohmann::json prims = nlohmann::json::array();
-    for (uint32_t mat = 0; mat < scene.materials.size(); ++mat) {
-      // Shared vertices: identical corners (position, normal, uv) become one vertex.
-      std::map<std::tuple<float, float, float, float, float, float, float, float>, uint32_t> seen;
-      std::vector<float> pos, nor, uv;
-      std::vector<uint32_t> idx;
-      for (size_t t = 0; t < part.mesh.triangle_count(); ++t) {
-        if (part.mesh.material[t] != mat) continue;
-        for (int k = 0; k < 3; ++k) {
-          const glm::vec3 &P = part.mesh.positions[3 * t + size_t(k)], &N = part.mesh.normals[3 * t + size_t(k)];
-          const glm::vec2& T = part.mesh.uvs[3 * t + size_t(k)];
-          auto key = std::make_tuple(P.x, P.y, P.z, N.x, N.y, N.z, T.x, T.y);
-          auto [it, fresh] = seen.emplace(key, uint32_t(pos.size() / 3));
-          if (fresh) {
-            pos.insert(pos.end(), {P.x, P.y, P.z});
-            nor.insert(nor.end(), {N.x, N.y, N.z});
-            uv.insert(uv.end(), {T.x, T.y});
-          }
-          idx.push_back(it->second);
-        }
-      }
-      if (idx.empty()) continue;
-      size_t vcount = pos.size() / 3;
-      glm::vec3 lo(pos[0], pos[1], pos[2]), hi = lo;
-      for (size_t v = 0; v < vcount; ++v) {
-        glm::vec3 q(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]);
-        lo = glm::min(lo, q);
-        hi = glm::max(hi, q);
-      }
-      nlohmann::json attrs;
-      attrs["POSITION"] = bin.accessor(bin.view(pos.data(), pos.size() * 4, 34962), 5126, vcount, "VEC3",
-                                       {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}});
-      attrs["NORMAL"] = bin.accessor(bin.view(nor.data(), nor.size() * 4, 34962), 5126, vcount, "VEC3");
-      attrs["TEXCOORD_0"] = bin.accessor(bin.view(uv.data(), uv.size() * 4, 34962), 5126, vcount, "VEC2");
-      int indices;
-      if (vcount <= 65535) {
-        std::vector<uint16_t> i16(idx.begin(), idx.end());
-        indices = bin.accessor(bin.view(i16.data(), i16.size() * 2, 34963), 5123, i16.size(), "SCALAR");
-      } else {
-        indices = bin.accessor(bin.view(idx.data(), idx.size() * 4, 34963), 5125, idx.size(), "SCALAR");
-      }
-      prims.push_back({{"attributes", attrs}, {"indices", indices}, {"material", mat}, {"mode", 4}});
-    }
-    if (prims.empty()) continue;
-    meshes.push_back({{"name", part.name}, {"primitives", prims}});
-    nlohmann::json node = {{"name", part.name}, {"mesh", meshes.size() - 1}};
-    if (part.translation != glm::vec3(0.0f))
-      node["translation"] = {part.translation.x, part.translation.y, part.translation.z};
-    if (part.rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f))
-      node["rotation"] = {part.rotation.x, part.rotation.y, part.rotation.z, part.rotation.w};
-    if (part.scale != glm::vec3(1.0f)) node["scale"] = {part.scale.x, part.scale.y, part.scale.z};
-    roots.push_back(nodes.size());
-    nodes.push_back(node);
-  }
-  if (scene.camera) {
-    const Camera& c = *scene.camera;
-    glm::vec3 f = glm::normalize(c.forward), right = glm::normalize(glm::cross(f, c.up)), up = glm::cross(right, f);
-    glm::quat q = glm::quat_cast(glm::mat3(right, up, -f));
-    j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", c.yfov}, {"znear", 0.01}}}}};
-    roots.push_back(nodes.size());
-    nodes.push_back({{"name", "camera"},
-                     {"camera", 0},
-                     {"translation", {c.position.x, c.position.y, c.position.z}},
-                     {"rotation", {q.x, q.y, q.z, q.w}}});
-  }
-  nlohmann::json materials = nlohmann::json::array();
-  for (const Material& m : scene.materials) {
-    nlohmann::json pbr = {{"baseColorFactor", {m.base_color.r, m.base_color.g, m.base_color.b, m.base_color.a}},
-                          {"metallicFactor", 0.0},
-                          {"roughnessFactor", 1.0}};
-    if (m.texture >= 0) pbr["baseColorTexture"] = {{"index", m.texture}};
-    materials.push_back({{"pbrMetallicRoughness", pbr}});
-  }
-  std::vector<std::pair<std::string, std::string>> side_files;  // name, bytes (for .gltf)
-  if (!scene.textures.empty()) {
-    nlohmann::json images = nlohmann::json::array(), textures = nlohmann::json::array(),
-                   samplers = nlohmann::json::array();
-    for (size_t i = 0; i < scene.textures.size(); ++i) {
-      const Texture& t = scene.textures[i];
-      std::string png = png_bytes(t);
-      if (glb) {
-        images.push_back({{"bufferView", bin.view(png.data(), png.size(), 0)}, {"mimeType", "image/png"}});
-      } else {
-        std::string name = stem + "_texture" + std::to_string(i) + ".png";
-        images.push_back({{"uri", name}});
-        side_files.emplace_back(name, png);
-      }
-      samplers.push_back({{"magFilter", 9729},
-                          {"minFilter", 9729},
-                          {"wrapS", t.clamp_s ? 33071 : 10497},
-                          {"wrapT", t.clamp_t ? 33071 : 10497}});
-      textures.push_back({{"source", i}, {"sampler", i}});
-    }
-    j["images"] = images;
-    j["samplers"] = samplers;
-    j["textures"] = textures;
-  }
-  while (bin.bytes.size() % 4) bin.bytes.push_back('\0');
-  nlohmann::json buffer = {{"byteLength", bin.bytes.size()}};
-  if (!glb) {
-    buffer["uri"] = stem + ".bin";
-    side_files.emplace_back(stem + ".bin", bin.bytes);
-  }
-  j["buffers"] = {buffer};
-  j["bufferViews"] = bin.views;
-  j["accessors"] = bin.accessors;
-  j["materials"] = materials;
-  j["meshes"] = meshes;
-  j["nodes"] = nodes;
-  j["scene"] = 0;
-  j["scenes"] = {{{"nodes", roots}}};
-  if (glb) {
-    std::string json = j.dump();
-    while (json.size() % 4) json.push_back(' ');
-    auto u32 = [](std::string& s, uint32_t v) {
-      for (int k = 0; k < 4; ++k) s.push_back(char((v >> (8 * k)) & 0xff));
-    };
-    std::string out;
-    u32(out, 0x46546C67u);  // "glTF"
-    u32(out, 2);
-    u32(out, uint32_t(12 + 8 + json.size() + 8 + bin.bytes.size()));
-    u32(out, uint32_t(json.size()));
-    u32(out, 0x4E4F534Au);  // "JSON"
-    out += json;
-    u32(out, uint32_t(bin.bytes.size()));
-    u32(out, 0x004E4942u);  // "BIN\0"
-    out += bin.bytes;
-    write_file_atomically(path, out);
-  } else {
-    std::filesystem::path dir = fs_path.parent_path();
-    for (const auto& [name, bytes] : side_files) write_file_atomically((dir / name).string(), bytes);
-    write_file_atomically(path, j.dump(1) + "\n");
-  }
 }
 
 }  // namespace sbn::render

@@ -1,0 +1,215 @@
+#include <cstring>
+#include <filesystem>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <tuple>
+
+#include "render/gltf.h"
+#include "render/image.h"
+#include "util/atomic_file.h"
+
+namespace sbn::render {
+
+namespace {
+
+bool ends_with(const std::string& s, const char* suffix) {
+  size_t n = std::strlen(suffix);
+  if (s.size() < n) return false;
+  for (size_t i = 0; i < n; ++i)
+    if (std::tolower(static_cast<unsigned char>(s[s.size() - n + i])) != suffix[i]) return false;
+  return true;
+}
+
+}  // namespace
+
+// ---- writing ----
+
+namespace {
+
+struct BinWriter {
+  std::string bytes;
+  nlohmann::json views = nlohmann::json::array(), accessors = nlohmann::json::array();
+  int view(const void* data, size_t size, int target) {
+    while (bytes.size() % 4) bytes.push_back('\0');
+    nlohmann::json v = {{"buffer", 0}, {"byteOffset", bytes.size()}, {"byteLength", size}};
+    if (target) v["target"] = target;
+    bytes.append(static_cast<const char*>(data), size);
+    views.push_back(v);
+    return int(views.size() - 1);
+  }
+  int accessor(int view, int component, size_t count, const char* type, nlohmann::json extra = {}) {
+    nlohmann::json a = {{"bufferView", view}, {"componentType", component}, {"count", count}, {"type", type}};
+    for (auto& [k, v] : extra.items()) a[k] = v;
+    accessors.push_back(a);
+    return int(accessors.size() - 1);
+  }
+};
+
+std::string png_bytes(const Texture& t) {
+  std::vector<uint8_t> px(size_t(t.width) * t.height * 4);
+  for (size_t i = 0; i < t.rgba8.size(); ++i)
+    for (int k = 0; k < 4; ++k) px[4 * i + size_t(k)] = uint8_t(t.rgba8[i] >> (8 * k));
+  return encode_png_rgba8(t.width, t.height, px);
+}
+
+}  // namespace
+
+void write_gltf(const Scene& scene, const std::string& path) {
+  SceneParts parts;
+  parts.materials = scene.materials;
+  parts.textures = scene.textures;
+  parts.camera = scene.camera;
+  ScenePart p;
+  p.name = "mesh";
+  p.mesh = scene;
+  p.mesh.materials.clear();
+  p.mesh.textures.clear();
+  parts.parts.push_back(std::move(p));
+  write_gltf(parts, path);
+}
+
+void write_gltf(const SceneParts& scene, const std::string& path) {
+  const bool glb = ends_with(path, ".glb");
+  std::filesystem::path fs_path(path);
+  const std::string stem = fs_path.stem().string();
+  BinWriter bin;
+  nlohmann::json j;
+  j["asset"] = {{"version", "2.0"}, {"generator", "sbn-make-scene"}};
+  nlohmann::json meshes = nlohmann::json::array(), nodes = nlohmann::json::array(), roots = nlohmann::json::array();
+  for (const ScenePart& part : scene.parts) {
+    nlohmann::json prims = nlohmann::json::array();
+    for (uint32_t mat = 0; mat < scene.materials.size(); ++mat) {
+      // Shared vertices: identical corners (position, normal, uv) become one vertex.
+      std::map<std::tuple<float, float, float, float, float, float, float, float>, uint32_t> seen;
+      std::vector<float> pos, nor, uv;
+      std::vector<uint32_t> idx;
+      for (size_t t = 0; t < part.mesh.triangle_count(); ++t) {
+        if (part.mesh.material[t] != mat) continue;
+        for (int k = 0; k < 3; ++k) {
+          const glm::vec3 &P = part.mesh.positions[3 * t + size_t(k)], &N = part.mesh.normals[3 * t + size_t(k)];
+          const glm::vec2& T = part.mesh.uvs[3 * t + size_t(k)];
+          auto key = std::make_tuple(P.x, P.y, P.z, N.x, N.y, N.z, T.x, T.y);
+          auto [it, fresh] = seen.emplace(key, uint32_t(pos.size() / 3));
+          if (fresh) {
+            pos.insert(pos.end(), {P.x, P.y, P.z});
+            nor.insert(nor.end(), {N.x, N.y, N.z});
+            uv.insert(uv.end(), {T.x, T.y});
+          }
+          idx.push_back(it->second);
+        }
+      }
+      if (idx.empty()) continue;
+      size_t vcount = pos.size() / 3;
+      glm::vec3 lo(pos[0], pos[1], pos[2]), hi = lo;
+      for (size_t v = 0; v < vcount; ++v) {
+        glm::vec3 q(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]);
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+      }
+      nlohmann::json attrs;
+      attrs["POSITION"] = bin.accessor(bin.view(pos.data(), pos.size() * 4, 34962), 5126, vcount, "VEC3",
+                                       {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}});
+      attrs["NORMAL"] = bin.accessor(bin.view(nor.data(), nor.size() * 4, 34962), 5126, vcount, "VEC3");
+      attrs["TEXCOORD_0"] = bin.accessor(bin.view(uv.data(), uv.size() * 4, 34962), 5126, vcount, "VEC2");
+      int indices;
+      if (vcount <= 65535) {
+        std::vector<uint16_t> i16(idx.begin(), idx.end());
+        indices = bin.accessor(bin.view(i16.data(), i16.size() * 2, 34963), 5123, i16.size(), "SCALAR");
+      } else {
+        indices = bin.accessor(bin.view(idx.data(), idx.size() * 4, 34963), 5125, idx.size(), "SCALAR");
+      }
+      prims.push_back({{"attributes", attrs}, {"indices", indices}, {"material", mat}, {"mode", 4}});
+    }
+    if (prims.empty()) continue;
+    meshes.push_back({{"name", part.name}, {"primitives", prims}});
+    nlohmann::json node = {{"name", part.name}, {"mesh", meshes.size() - 1}};
+    if (part.translation != glm::vec3(0.0f))
+      node["translation"] = {part.translation.x, part.translation.y, part.translation.z};
+    if (part.rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f))
+      node["rotation"] = {part.rotation.x, part.rotation.y, part.rotation.z, part.rotation.w};
+    if (part.scale != glm::vec3(1.0f)) node["scale"] = {part.scale.x, part.scale.y, part.scale.z};
+    roots.push_back(nodes.size());
+    nodes.push_back(node);
+  }
+  if (scene.camera) {
+    const Camera& c = *scene.camera;
+    glm::vec3 f = glm::normalize(c.forward), right = glm::normalize(glm::cross(f, c.up)), up = glm::cross(right, f);
+    glm::quat q = glm::quat_cast(glm::mat3(right, up, -f));
+    j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", c.yfov}, {"znear", 0.01}}}}};
+    roots.push_back(nodes.size());
+    nodes.push_back({{"name", "camera"},
+                     {"camera", 0},
+                     {"translation", {c.position.x, c.position.y, c.position.z}},
+                     {"rotation", {q.x, q.y, q.z, q.w}}});
+  }
+  nlohmann::json materials = nlohmann::json::array();
+  for (const Material& m : scene.materials) {
+    nlohmann::json pbr = {{"baseColorFactor", {m.base_color.r, m.base_color.g, m.base_color.b, m.base_color.a}},
+                          {"metallicFactor", 0.0},
+                          {"roughnessFactor", 1.0}};
+    if (m.texture >= 0) pbr["baseColorTexture"] = {{"index", m.texture}};
+    materials.push_back({{"pbrMetallicRoughness", pbr}});
+  }
+  std::vector<std::pair<std::string, std::string>> side_files;  // name, bytes (for .gltf)
+  if (!scene.textures.empty()) {
+    nlohmann::json images = nlohmann::json::array(), textures = nlohmann::json::array(),
+                   samplers = nlohmann::json::array();
+    for (size_t i = 0; i < scene.textures.size(); ++i) {
+      const Texture& t = scene.textures[i];
+      std::string png = png_bytes(t);
+      if (glb) {
+        images.push_back({{"bufferView", bin.view(png.data(), png.size(), 0)}, {"mimeType", "image/png"}});
+      } else {
+        std::string name = stem + "_texture" + std::to_string(i) + ".png";
+        images.push_back({{"uri", name}});
+        side_files.emplace_back(name, png);
+      }
+      samplers.push_back({{"magFilter", 9729},
+                          {"minFilter", 9729},
+                          {"wrapS", t.clamp_s ? 33071 : 10497},
+                          {"wrapT", t.clamp_t ? 33071 : 10497}});
+      textures.push_back({{"source", i}, {"sampler", i}});
+    }
+    j["images"] = images;
+    j["samplers"] = samplers;
+    j["textures"] = textures;
+  }
+  while (bin.bytes.size() % 4) bin.bytes.push_back('\0');
+  nlohmann::json buffer = {{"byteLength", bin.bytes.size()}};
+  if (!glb) {
+    buffer["uri"] = stem + ".bin";
+    side_files.emplace_back(stem + ".bin", bin.bytes);
+  }
+  j["buffers"] = {buffer};
+  j["bufferViews"] = bin.views;
+  j["accessors"] = bin.accessors;
+  j["materials"] = materials;
+  j["meshes"] = meshes;
+  j["nodes"] = nodes;
+  j["scene"] = 0;
+  j["scenes"] = {{{"nodes", roots}}};
+  if (glb) {
+    std::string json = j.dump();
+    while (json.size() % 4) json.push_back(' ');
+    auto u32 = [](std::string& s, uint32_t v) {
+      for (int k = 0; k < 4; ++k) s.push_back(char((v >> (8 * k)) & 0xff));
+    };
+    std::string out;
+    u32(out, 0x46546C67u);  // "glTF"
+    u32(out, 2);
+    u32(out, uint32_t(12 + 8 + json.size() + 8 + bin.bytes.size()));
+    u32(out, uint32_t(json.size()));
+    u32(out, 0x4E4F534Au);  // "JSON"
+    out += json;
+    u32(out, uint32_t(bin.bytes.size()));
+    u32(out, 0x004E4942u);  // "BIN\0"
+    out += bin.bytes;
+    write_file_atomically(path, out);
+  } else {
+    std::filesystem::path dir = fs_path.parent_path();
+    for (const auto& [name, bytes] : side_files) write_file_atomically((dir / name).string(), bytes);
+    write_file_atomically(path, j.dump(1) + "\n");
+  }
+}
+
+}  // namespace sbn::render
