@@ -2,6 +2,7 @@
 // directions of one baked point set (QMC, docs/rendering.md). Writes PREFIX.exr (linear)
 // and PREFIX.png (tone-mapped).
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 
@@ -39,7 +40,16 @@ const char* kHelp =
     "  --exposure X         PNG exposure before tone mapping (default 1)\n"
     "  --full-pipeline      no specialisation: visibility rays and texture fetches on\n"
     "                       whatever the scene holds (for comparisons)\n"
-    "  --list-tables        print the tables this build has and exit\n";
+    "  --list-tables        print the tables this build has and exit\n"
+    "\n"
+    "Limits on what the input files may ask for (checked before memory is allocated;\n"
+    "docs/robustness.md):\n"
+    "  --asset-root DIR     buffer and image URIs may name files anywhere inside DIR\n"
+    "                       (default: the scene's own folder; absolute URIs never)\n"
+    "  --max-file-bytes B   the glTF file and each buffer or image file (default 2^30, at most 2^32 - 1)\n"
+    "  --max-pixels P       width x height of a texture or of the environment (default 2^26)\n"
+    "  --max-triangles T    triangles after instancing (default 2^24)\n"
+    "  --max-instances K    node instances of the scene's node tree (default 2^20)\n";
 
 int render_main(int argc, char** argv) {
   using namespace sbn;
@@ -56,7 +66,12 @@ int render_main(int argc, char** argv) {
                                    "exposure",
                                    "samples-per-dispatch",
                                    "reference-directions",
-                                   "reference-subsamples"};
+                                   "reference-subsamples",
+                                   "asset-root",
+                                   "max-file-bytes",
+                                   "max-pixels",
+                                   "max-triangles",
+                                   "max-instances"};
   std::set<std::string> flags = {"help", "reference", "rotate", "global-rotation", "full-pipeline", "list-tables"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);
@@ -96,9 +111,18 @@ int render_main(int argc, char** argv) {
   const std::string prefix = args.get("out", "");
   check_output_prefix(prefix);  // before a render that can take minutes
 
+  GltfLoadOptions limits;
+  limits.asset_root = args.get("asset-root", "");
+  limits.max_file_bytes = uint64_t(args.integer("max-file-bytes", limits.max_file_bytes, 1, UINT32_MAX));
+  limits.max_pixels = uint64_t(args.integer("max-pixels", limits.max_pixels, 1, uint64_t(1) << 32));
+  limits.max_triangles = uint64_t(args.integer("max-triangles", limits.max_triangles, 1, uint64_t(1) << 32));
+  limits.max_instances = uint64_t(args.integer("max-instances", limits.max_instances, 1, uint64_t(1) << 32));
+
   auto t0 = std::chrono::steady_clock::now();
-  Scene scene = load_gltf(args.get("scene", ""));  // input errors come before the device opens
-  Image env = read_exr(args.get("env", ""));
+  Scene scene = load_gltf(args.get("scene", ""), limits);  // input errors come before the device opens
+  Image env = read_exr(args.get("env", ""), limits.max_pixels);
+  if (std::string bad = environment_problem(env); !bad.empty())
+    throw std::runtime_error(args.get("env", "") + ": " + bad);
   DeviceSession session = open_device(args);
   Renderer renderer(*session.device, scene, env);
   if (args.has("full-pipeline")) ro.features = full_features(renderer.bvh());

@@ -1,5 +1,9 @@
 #include "render/image.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
 #include <ImfHeader.h>
@@ -11,7 +15,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <stdexcept>
 
 #include "util/atomic_file.h"
@@ -59,19 +62,27 @@ class MemoryStream : public Imf::OStream {
 
 }  // namespace
 
-Image read_exr(const std::string& path) {
-  std::ifstream probe(path, std::ios::binary);
-  if (!probe) throw std::runtime_error(path + ": cannot open file");
-  unsigned char magic[4] = {0, 0, 0, 0};
-  probe.read(reinterpret_cast<char*>(magic), 4);
-  if (probe.gcount() != 4 || magic[0] != 0x76 || magic[1] != 0x2f || magic[2] != 0x31 || magic[3] != 0x01)
-    throw std::runtime_error(path + ": not an OpenEXR file (bad magic number)");
-  probe.close();
+Image read_exr(const std::string& path, uint64_t max_pixels) {
+  {
+    int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);  // O_NONBLOCK: a FIFO must not hang us
+    if (fd < 0) throw std::runtime_error(path + ": cannot open file");
+    struct stat st;
+    unsigned char magic[4] = {0, 0, 0, 0};
+    bool regular = ::fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+    bool read_magic = regular && ::read(fd, magic, 4) == 4;
+    ::close(fd);
+    if (!regular) throw std::runtime_error(path + ": not a regular file");
+    if (!read_magic || magic[0] != 0x76 || magic[1] != 0x2f || magic[2] != 0x31 || magic[3] != 0x01)
+      throw std::runtime_error(path + ": not an OpenEXR file (bad magic number)");
+  }
   try {
     Imf::InputFile file(path.c_str());
     const Imath::Box2i dw = file.header().dataWindow();
     const int64_t w = int64_t(dw.max.x) - dw.min.x + 1, h = int64_t(dw.max.y) - dw.min.y + 1;
     if (w <= 0 || h <= 0 || w > 65536 || h > 65536) throw std::runtime_error(path + ": bad data window");
+    if (uint64_t(w) * uint64_t(h) > max_pixels)
+      throw std::runtime_error(path + ": declares " + std::to_string(w) + " x " + std::to_string(h) +
+                               " pixels, more than the limit of " + std::to_string(max_pixels) + " (--max-pixels)");
     const Imf::ChannelList& ch = file.header().channels();
     bool rgb = ch.findChannel("R") && ch.findChannel("G") && ch.findChannel("B");
     bool grey = !rgb && ch.findChannel("Y");
@@ -102,6 +113,16 @@ Image read_exr(const std::string& path) {
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": cannot read OpenEXR file (" + one_line(e.what()) + ")");
   }
+}
+
+std::string environment_problem(const Image& env) {
+  for (size_t i = 0; i < env.data.size(); ++i)
+    if (!(env.data[i] >= 0.0f && env.data[i] <= 1e30f)) {
+      size_t p = i / env.channels;
+      return "texel (" + std::to_string(p % env.width) + ", " + std::to_string(p / env.width) + ") has radiance " +
+             std::to_string(env.data[i]) + " (an environment needs 0 to 1e30)";
+    }
+  return "";
 }
 
 void write_exr(const Image& image, const std::string& path, bool half) {

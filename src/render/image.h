@@ -18,7 +18,14 @@ struct Image {
 // Reads R, G, B of an OpenEXR file (half, float or uint channels; a file with only Y is
 // read as grey) over its data window. Throws std::runtime_error "PATH: problem" (one line)
 // for a missing file, a file that is not OpenEXR, missing channels or non-finite pixels.
-Image read_exr(const std::string& path);
+// The data window's width x height is checked against max_pixels before any pixel memory
+// is allocated (a 131 KB header can declare 65536 x 16384 pixels, 12.6 GB as floats); only
+// a regular file is opened (a FIFO is refused, not waited on).
+inline constexpr uint64_t kDefaultMaxExrPixels = uint64_t(1) << 26;  // 8192 x 8192, 805 MB of RGB floats
+Image read_exr(const std::string& path, uint64_t max_pixels = kDefaultMaxExrPixels);
+// Why an environment map cannot light a scene (a negative, or a radiance so large that the
+// estimator's sums overflow a float: above 1e30), or "" when it can.
+std::string environment_problem(const Image& env);
 // Writes an RGB image as OpenEXR (ZIP compression), float or half channels, atomically.
 void write_exr(const Image& image, const std::string& path, bool half = false);
 std::string encode_exr(const Image& image, bool half = false);  // the file's bytes

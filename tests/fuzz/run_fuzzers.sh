@@ -35,14 +35,15 @@ link() {  # link OUT SOURCES... [-- LIBS...]
 link "$work/fuzz_table_loader" "$src/tests/fuzz/fuzz_table_loader.cpp" "$src/src/tables/table_loader.cpp"
 link "$work/fuzz_size_spec" "$src/tests/fuzz/fuzz_size_spec.cpp" "$src/baker/size_spec.cpp"
 link "$work/fuzz_gltf" "$src/tests/fuzz/fuzz_gltf.cpp" "$src/tests/fuzz/tinygltf_impl.cpp" \
-  "$src/src/render/gltf.cpp" "$src/src/render/image_check.cpp" "$src/src/render/scene.cpp" \
-  "$src/src/render/image.cpp" "$src/src/util/atomic_file.cpp" -- $(pkg-config --libs OpenEXR)
+  "$src/src/render/gltf_reader.cpp" "$src/src/render/gltf_writer.cpp" "$src/src/render/gltf_files.cpp" \
+  "$src/src/render/image_decode.cpp" "$src/src/render/scene.cpp" "$src/src/render/image.cpp" \
+  "$src/src/util/atomic_file.cpp" "$src/src/util/json_guard.cpp" -- $(pkg-config --libs OpenEXR) -lpng -ljpeg
 
 link "$work/fuzz_manifest" "$src/tests/fuzz/fuzz_manifest.cpp" "$src/src/tables/manifest.cpp" \
   "$src/src/tables/table_loader.cpp" "$src/src/tables/table.cpp" "$src/src/tables/table_bin.cpp" \
   "$src/src/tables/table_header.cpp" "$src/src/tables/oct32.cpp" "$src/src/tables/sha256.cpp" \
   "$src/src/util/directory_lock.cpp" "$src/src/util/directory_swap.cpp" "$src/src/util/fault_point.cpp" \
-  "$src/src/util/atomic_file.cpp" "$src/src/util/hex.cpp" -- -lcrypto
+  "$src/src/util/atomic_file.cpp" "$src/src/util/hex.cpp" "$src/src/util/json_guard.cpp" -- -lcrypto
 
 # Seed corpora: real tables (and damaged copies of one), typical size specs, and for glTF
 # the committed regression set (tests/fuzz/gltf_corpus: part of the KhronosGroup

@@ -1,6 +1,7 @@
 // Images: SSIM against an independent implementation and a closed form, RMSE, the tone
 // mapping, OpenEXR round trips and bad files, the procedural sky.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstdint>
@@ -187,6 +188,30 @@ TEST(Exr, BadFilesGiveOneLineErrors) {
   nan.data[5] = std::nanf("");
   write_exr(nan, dir / "nan.exr");
   expect_one_line_error(dir / "nan.exr", "not finite");
+}
+
+TEST(Exr, DeclaredSizeAboveTheLimitIsRefusedBeforeAllocating) {
+  Scratch dir;
+  write_exr(Image(64, 32), dir / "a.exr");
+  try {
+    read_exr(dir / "a.exr", 64 * 32 - 1);
+    ADD_FAILURE() << "read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("declares 64 x 32 pixels, more than the limit of 2047"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read_exr(dir / "a.exr", 64 * 32).width, 64u);
+  ASSERT_EQ(::mkfifo((dir / "f.exr").c_str(), 0600), 0);
+  expect_one_line_error(dir / "f.exr", "not a regular file");  // used to wait forever
+}
+
+TEST(Exr, EnvironmentMustHaveFiniteNonNegativeRadiance) {
+  Image env(4, 2);
+  EXPECT_EQ(environment_problem(env), "");
+  env.at(1, 1, 2) = -0.5f;
+  EXPECT_NE(environment_problem(env).find("texel (1, 1) has radiance -0.5"), std::string::npos);
+  env.at(1, 1, 2) = 3e38f;
+  EXPECT_NE(environment_problem(env).find("an environment needs 0 to 1e30"), std::string::npos);
 }
 
 TEST(Sky, DiscDeliversTheRequestedIrradiance) {
