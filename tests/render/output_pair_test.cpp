@@ -1,11 +1,18 @@
 // sbn-render's PREFIX.exr + PREFIX.png: checked before rendering, written both or neither.
-// The failure of the second file is injected by making its target a directory.
+// Failures are injected by making a target a directory, by fault points and by killing a
+// child process at a fault point.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 
 #include "render/output_pair.h"
 #include "render/render_fixtures.h"
+#include "util/fault_point.h"
 
 namespace sbn::render::test {
 namespace {
@@ -39,6 +46,87 @@ TEST(OutputPair, FirstFileFailingLeavesNeither) {
   std::filesystem::create_directory(dir / "img.exr");
   EXPECT_THROW(write_output_pair(dir / "img", "exr bytes", "png bytes"), std::runtime_error);
   EXPECT_FALSE(std::filesystem::exists(dir / "img.png"));
+  EXPECT_EQ(files_in(dir / ""), 0u);
+}
+
+TEST(OutputPair, AFailedPngRenameKeepsThePreviousPair) {
+  Scratch dir;
+  write_output_pair(dir / "img", "old exr", "old png");
+  set_fault_hook([](const char* step, const char*) { return std::strcmp(step, "pair-rename-png") == 0 ? EIO : 0; });
+  EXPECT_THROW(write_output_pair(dir / "img", "new exr", "new png"), std::runtime_error);
+  set_fault_hook(nullptr);
+  EXPECT_EQ(read_bytes(dir / "img.exr"), "old exr");
+  EXPECT_EQ(read_bytes(dir / "img.png"), "old png");
+  EXPECT_EQ(files_in(dir / ""), 2u);
+}
+
+TEST(OutputPair, ADirectoryInThePngsPlaceKeepsThePreviousExr) {
+  Scratch dir;
+  write_bytes(dir / "img.exr", "old exr");
+  std::filesystem::create_directory(dir / "img.png");
+  EXPECT_THROW(write_output_pair(dir / "img", "new exr", "new png"), std::runtime_error);
+  EXPECT_EQ(read_bytes(dir / "img.exr"), "old exr");  // was removed
+}
+
+TEST(OutputPair, FifosAndSymlinksAreNotReplaced) {
+  Scratch dir;
+  ASSERT_EQ(::mkfifo((dir / "a.exr").c_str(), 0600), 0);
+  EXPECT_THROW(check_output_prefix(dir / "a"), std::runtime_error);
+  EXPECT_THROW(write_output_pair(dir / "a", "e", "p"), std::runtime_error);
+  write_bytes(dir / "target", "keep");
+  std::filesystem::create_symlink(dir / "target", dir / "b.png");
+  EXPECT_THROW(check_output_prefix(dir / "b"), std::runtime_error);
+  EXPECT_THROW(write_output_pair(dir / "b", "e", "p"), std::runtime_error);
+  EXPECT_TRUE(std::filesystem::is_symlink(dir / "b.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "b.exr"));
+}
+
+// A child writes a new pair and is killed at `step`; the next check finishes or undoes it.
+void kill_at(const std::string& prefix, const char* step) {
+  static const char* target;
+  target = step;
+  pid_t child = fork();
+  if (child == 0) {
+    set_fault_hook([](const char* s, const char*) {
+      if (std::strcmp(s, target) == 0) ::kill(getpid(), SIGKILL);
+      return 0;
+    });
+    write_output_pair(prefix, "new exr", "new png");
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status)) << step;
+}
+
+TEST(OutputPair, AKillBetweenTheRenamesIsRolledForwardByTheNextRun) {
+  Scratch dir;
+  write_output_pair(dir / "img", "old exr", "old png");
+  kill_at(dir / "img", "pair-rename-png");
+  EXPECT_EQ(read_bytes(dir / "img.exr"), "new exr");  // the mismatched moment
+  EXPECT_EQ(read_bytes(dir / "img.png"), "old png");
+  check_output_prefix(dir / "img");
+  EXPECT_EQ(read_bytes(dir / "img.exr"), "new exr");
+  EXPECT_EQ(read_bytes(dir / "img.png"), "new png");
+  EXPECT_EQ(files_in(dir / ""), 2u);
+}
+
+TEST(OutputPair, AKillBeforeTheCommitIsUndoneByTheNextRun) {
+  Scratch dir;
+  write_output_pair(dir / "img", "old exr", "old png");
+  kill_at(dir / "img", "pair-commit");
+  EXPECT_GT(files_in(dir / ""), 2u);  // staged files left
+  check_output_prefix(dir / "img");
+  EXPECT_EQ(read_bytes(dir / "img.exr"), "old exr");
+  EXPECT_EQ(read_bytes(dir / "img.png"), "old png");
+  EXPECT_EQ(files_in(dir / ""), 2u);
+}
+
+TEST(OutputPair, StagedFilesOfADeadRunAreRemoved) {
+  Scratch dir;
+  // What a run killed while staging leaves (pid 999999999 is above any pid_max).
+  write_bytes(dir / "img.exr.staged.999999999", "half");
+  check_output_prefix(dir / "img");
   EXPECT_EQ(files_in(dir / ""), 0u);
 }
 
