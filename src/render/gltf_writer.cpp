@@ -1,3 +1,9 @@
+#include <dirent.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <map>
@@ -7,10 +13,21 @@
 #include "render/gltf.h"
 #include "render/image.h"
 #include "util/atomic_file.h"
+#include "util/fault_point.h"
 
 namespace sbn::render {
 
 namespace {
+
+std::string read_whole(const std::string& path) {
+  std::string bytes;
+  int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return bytes;
+  char buf[1 << 16];
+  for (ssize_t got; (got = ::read(fd, buf, sizeof buf)) > 0;) bytes.append(buf, size_t(got));
+  ::close(fd);
+  return bytes;
+}
 
 bool ends_with(const std::string& s, const char* suffix) {
   size_t n = std::strlen(suffix);
@@ -50,6 +67,70 @@ std::string png_bytes(const Texture& t) {
   for (size_t i = 0; i < t.rgba8.size(); ++i)
     for (int k = 0; k < 4; ++k) px[4 * i + size_t(k)] = uint8_t(t.rgba8[i] >> (8 * k));
   return encode_png_rgba8(t.width, t.height, px);
+}
+
+bool alive(long pid) { return pid == long(getpid()) || ::kill(pid_t(pid), 0) == 0 || errno == EPERM; }
+
+// Removes NAME.staged.PID files beside the scene of runs that are no longer alive (the
+// scene the directory now holds names none of them).
+void remove_dead_runs_staged_files(const std::filesystem::path& dir, const std::vector<std::string>& names) {
+  DIR* d = ::opendir(dir.empty() ? "." : dir.c_str());
+  if (!d) return;
+  std::vector<std::string> dead;
+  while (dirent* e = ::readdir(d)) {
+    const std::string entry = e->d_name;
+    for (const std::string& name : names) {
+      const std::string head = name + ".staged.";
+      if (entry.size() <= head.size() || entry.compare(0, head.size(), head) != 0) continue;
+      const std::string digits = entry.substr(head.size());
+      if (digits.size() < 10 && digits.find_first_not_of("0123456789") == std::string::npos &&
+          !alive(std::stol(digits)))
+        dead.push_back(entry);
+    }
+  }
+  ::closedir(d);
+  for (const std::string& entry : dead) ::unlink((dir / entry).c_str());
+}
+
+// A .gltf names its side files, so replacing them one by one would leave, if killed in
+// between, a new s.bin under the old s.gltf: a scene that no longer loads. Instead the new
+// side files go under staged names, a .gltf naming those replaces the old one, then the
+// side files get their final names and the final .gltf replaces the interim one. At every
+// moment the .gltf in place names files that exist and match it. Fault points
+// (util/fault_point.h): "scene-interim", "scene-side-files", "scene-final".
+void write_gltf_with_side_files(const std::string& path, nlohmann::json j,
+                                const std::vector<std::pair<std::string, std::string>>& side_files) {
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  const std::string tag = ".staged." + std::to_string(getpid());
+  auto inject = [&](const char* step) {
+    if (int e = fault_at(step, path.c_str()))
+      throw std::runtime_error("cannot write '" + path + "': " + std::strerror(e));
+  };
+  auto rename_uris = [&](nlohmann::json& doc, const std::string& suffix) {
+    for (auto& b : doc["buffers"]) b["uri"] = b["uri"].get<std::string>() + suffix;
+    if (doc.contains("images"))
+      for (auto& i : doc["images"]) i["uri"] = i["uri"].get<std::string>() + suffix;
+  };
+  std::vector<std::string> names;
+  for (const auto& [name, bytes] : side_files) names.push_back(name);
+  try {
+    for (const auto& [name, bytes] : side_files) write_file_atomically((dir / (name + tag)).string(), bytes);
+    nlohmann::json interim = j;
+    rename_uris(interim, tag);
+    inject("scene-interim");
+    write_file_atomically(path, interim.dump(1) + "\n");
+    inject("scene-side-files");
+    for (const auto& [name, bytes] : side_files) write_file_atomically((dir / name).string(), bytes);
+    inject("scene-final");
+    write_file_atomically(path, j.dump(1) + "\n");
+  } catch (...) {
+    // The staged files may be named by the interim .gltf if it is in place: keep them then.
+    if (read_whole(path).find(tag) == std::string::npos)
+      for (const std::string& name : names) ::unlink((dir / (name + tag)).c_str());
+    throw;
+  }
+  for (const std::string& name : names) ::unlink((dir / (name + tag)).c_str());
+  remove_dead_runs_staged_files(dir, names);
 }
 
 }  // namespace
@@ -206,9 +287,7 @@ void write_gltf(const SceneParts& scene, const std::string& path) {
     out += bin.bytes;
     write_file_atomically(path, out);
   } else {
-    std::filesystem::path dir = fs_path.parent_path();
-    for (const auto& [name, bytes] : side_files) write_file_atomically((dir / name).string(), bytes);
-    write_file_atomically(path, j.dump(1) + "\n");
+    write_gltf_with_side_files(path, j, side_files);
   }
 }
 

@@ -2,7 +2,9 @@
 // node DAGs, declared sizes far above the bytes, the JPEG that overflowed stb_image, FIFOs,
 // non-finite and negative values. Each must end in a one-line "PATH: problem" error, fast.
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -14,6 +16,7 @@
 #include "render/gltf.h"
 #include "render/render_fixtures.h"
 #include "render/scene.h"
+#include "util/fault_point.h"
 
 namespace sbn::render::test {
 namespace {
@@ -30,8 +33,7 @@ void expect_error(const std::string& path, const std::string& part, const GltfLo
   }
 }
 
-// One textured triangle: s.gltf, s.bin and s_texture0.png written by the project's writer.
-std::string textured_triangle(const Scratch& dir) {
+SceneParts textured_triangle_parts() {
   SceneParts parts;
   Texture t;
   t.width = t.height = 2;
@@ -44,7 +46,12 @@ std::string textured_triangle(const Scratch& dir) {
   glm::vec2 uv[3] = {{0, 0}, {1, 0}, {0, 1}};
   p.mesh.add_triangle(pos, nor, uv, 0);
   parts.parts.push_back(p);
-  write_gltf(parts, dir / "s.gltf");
+  return parts;
+}
+
+// One textured triangle: s.gltf, s.bin and s_texture0.png written by the project's writer.
+std::string textured_triangle(const Scratch& dir) {
+  write_gltf(textured_triangle_parts(), dir / "s.gltf");
   return dir / "s.gltf";
 }
 
@@ -246,6 +253,38 @@ TEST(GltfHostile, NonFiniteAndNegativeValuesAreRefused) {
   j["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {1, -1, 1, 1};
   write_json(path, j);
   expect_error(path, "baseColorFactor is negative or not finite");
+}
+
+// sbn-make-scene killed while it replaces a .gltf and its side files: whatever the moment,
+// the .gltf in place loads, as the old scene or the new one.
+TEST(GltfWrite, AKillAtAnyStepLeavesASceneThatLoads) {
+  Scratch dir;
+  const std::string path = textured_triangle(dir);
+  const size_t old_triangles = load_gltf(path).triangle_count(), new_triangles = demo_scene().triangle_count();
+  static const char* target;
+  for (const char* step : {"scene-interim", "scene-side-files", "scene-final"}) {
+    target = step;
+    pid_t child = fork();
+    if (child == 0) {
+      set_fault_hook([](const char* s, const char*) {
+        if (std::strcmp(s, target) == 0) ::kill(getpid(), SIGKILL);
+        return 0;
+      });
+      write_gltf(demo_scene_parts(), path);
+      _exit(0);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status)) << step;
+    size_t got = load_gltf(path).triangle_count();
+    EXPECT_TRUE(got == old_triangles || got == new_triangles) << "killed at " << step << ": " << got << " triangles";
+    write_gltf(textured_triangle_parts(), path);  // back to the old scene for the next kill
+  }
+  write_gltf(demo_scene_parts(), path);
+  EXPECT_EQ(load_gltf(path).triangle_count(), new_triangles);
+  size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir / "")) files += e.is_regular_file();
+  EXPECT_EQ(files, 3u);  // s.gltf, s.bin, s_texture0.png: the dead runs' staged files are gone
 }
 
 }  // namespace
