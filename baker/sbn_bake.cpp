@@ -18,7 +18,7 @@
 #include "tuner.h"
 #include "util/conjectured_optimum.h"
 #include "util/directory_lock.h"
-#include "util/directory_swap.h"
+#include "util/file_set_commit.h"
 
 namespace {
 
@@ -104,8 +104,7 @@ int bake(int argc, char** argv) {
   DeviceSession session = open_device(args);
   const Device& device = *session.device;
   // The output directory: created, locked for the whole run (a second bake waits), and
-  // checked before any time is spent. All I/O goes through the absolute path, since each
-  // write swaps in a new directory (util/directory_swap.h).
+  // checked before any time is spent (util/file_set_commit.h).
   std::error_code ec;
   std::filesystem::create_directories(out, ec);
   if (ec) throw UsageError("cannot write to directory '" + out + "'");

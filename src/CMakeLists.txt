@@ -1,5 +1,5 @@
 # Libraries, one per part of the architecture. Only device/ and simulation/ know Vulkan.
-add_library(sbn_util STATIC util/atomic_file.cpp util/directory_lock.cpp util/directory_swap.cpp util/fault_point.cpp
+add_library(sbn_util STATIC util/atomic_file.cpp util/directory_lock.cpp util/file_set_commit.cpp util/fault_point.cpp
             util/hex.cpp util/json_guard.cpp util/read_file.cpp)
 target_include_directories(sbn_util PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

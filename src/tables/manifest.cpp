@@ -19,7 +19,7 @@
 #include "tables/table_header.h"
 #include "util/conjectured_optimum.h"
 #include "util/directory_lock.h"
-#include "util/directory_swap.h"
+#include "util/file_set_commit.h"
 #include "util/hex.h"
 #include "util/json_guard.h"
 
@@ -93,8 +93,12 @@ void write_table_set(const std::string& dir, std::vector<TableSetEntry> tables, 
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error("cannot create directory '" + dir + "': " + ec.message());
-  DirectoryLock lock(dir);  // re-entrant: sbn-bake already holds it for the whole run
-  replace_directory_files(dir, files);
+  // One directory for the lock, the reads and the writes: the kernel's resolution of dir
+  // ("sl/../tables" is the parent of sl's target, not the "tables" beside sl).
+  const std::string real = std::filesystem::canonical(dir, ec).string();
+  if (ec) throw std::runtime_error("cannot resolve directory '" + dir + "': " + ec.message());
+  DirectoryLock lock(real);  // re-entrant: sbn-bake already holds it for the whole run
+  replace_directory_files(real, files, kManifestName);
 }
 
 namespace {
@@ -107,7 +111,7 @@ constexpr size_t kMaxTextBytes = size_t(64) << 20;
 // Reads name inside the open directory dirfd: a regular file (a FIFO, device or directory
 // is refused without blocking) of at most cap bytes. Throws std::runtime_error saying why.
 std::string read_listed_file(int dirfd, const std::string& name, size_t cap) {
-  int fd = ::openat(dirfd, name.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  int fd = open_committed(dirfd, name, O_RDONLY | O_CLOEXEC | O_NONBLOCK);  // the committed set, mid-commit too
   if (fd < 0) throw std::runtime_error("missing or unreadable");
   struct stat st;
   if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
@@ -399,7 +403,33 @@ std::vector<std::string> verify_table_entry(const std::string& dir, const Manife
   return out;
 }
 
+namespace {
+
+std::vector<std::string> verify_manifest_once(const std::string& manifest_path);
+
+}  // namespace
+
 std::vector<std::string> verify_manifest(const std::string& manifest_path) {
+  // A write that commits while we read makes the files we saw a mix of two sets: read
+  // again (a few times) when the directory's commit generation moved meanwhile.
+  std::string dir = std::filesystem::path(manifest_path).parent_path().string();
+  int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return verify_manifest_once(manifest_path);
+  Fd guard{fd};
+  const std::string manifest_name = std::filesystem::path(manifest_path).filename().string();
+  std::vector<std::string> out;
+  for (int attempt = 0; attempt < 50; ++attempt) {
+    const std::string before = commit_generation(fd, manifest_name);
+    out = verify_manifest_once(manifest_path);
+    if (out.empty() || commit_generation(fd, manifest_name) == before) return out;
+    ::usleep(20000);
+  }
+  return out;
+}
+
+namespace {
+
+std::vector<std::string> verify_manifest_once(const std::string& manifest_path) {
   std::vector<std::string> out;
   Manifest m;
   int dirfd = -1;
@@ -427,6 +457,8 @@ std::vector<std::string> verify_manifest(const std::string& manifest_path) {
   }
   return out;
 }
+
+}  // namespace
 
 bool table_set_is_current(const std::string& dir) {
   const std::filesystem::path path = std::filesystem::path(dir) / kManifestName;

@@ -34,11 +34,14 @@ inline constexpr const char* kIndexHeaderName = "sbn_tables.h";
 std::map<std::string, std::string> format_table_set(std::vector<TableSetEntry> tables, const TableSetOptions& options);
 
 // Creates dir if needed and writes format_table_set's files as one transaction
-// (util/directory_swap.h): the new set is staged beside dir, fsync'ed, and swapped in with
-// one atomic directory exchange, so dir holds the whole old set or the whole new set at
-// every moment, a kill or a full disk included. Takes dir's DirectoryLock (re-entrant) for
-// the write. Other files in dir (earlier tables no longer listed, a README) are carried
-// over. Throws std::runtime_error naming the file and the cause; the old set is then intact.
+// (util/file_set_commit.h): changed files are staged inside dir, fsync'ed, committed by a
+// journal and renamed into place (the manifest last); a kill or a full disk before the
+// commit point leaves the old set, after it the new set (the next write finishes the
+// renames; verify_manifest and read_manifest see the new set at once). Takes dir's
+// DirectoryLock (re-entrant) for the write, on dir as the kernel resolves it (symlinks
+// included). Nothing else in dir is touched: earlier tables no longer listed, a README,
+// files others write into dir meanwhile all stay as they are. Throws std::runtime_error
+// naming the file and the cause; before the commit point the old set is then intact.
 void write_table_set(const std::string& dir, std::vector<TableSetEntry> tables, const TableSetOptions& options);
 
 struct ManifestEntry {

@@ -1,7 +1,7 @@
 #pragma once
 // An exclusive advisory lock (flock) on a directory, so that two processes never write the
-// same table set at once. It is held on DIR/.sbn-tables.lock, which replace_directory_files
-// carries into every new generation of DIR as a hard link: same inode, so the same lock.
+// same table set at once. It is held on DIR/.sbn-tables.lock, a file the table-set commit
+// (util/file_set_commit.h) never replaces.
 #include <stdexcept>
 #include <string>
 

@@ -37,5 +37,5 @@ interrupt KILL
 [ "$(grep -c 'current, kept' "$dir/log")" -eq 2 ] || say "completing run did not keep 24 and 32"
 "$table" verify "$dir/t/manifest.json" >/dev/null || say "completed set does not verify"
 [ -e "$dir/t/sbn_0768.bin" ] || say "N=768 missing after the completing run"
-ls -a "$dir" "$dir/t" | grep -q -E 'sbn-stage|sbn-tmp' && say "temporary files left after the completing run"
+ls -a "$dir" "$dir/t" | grep -q -E 'sbn-stage|sbn-tmp|sbn-commit|sbn-new' && say "temporary files left after the completing run"
 exit $fail

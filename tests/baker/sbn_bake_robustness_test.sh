@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Nothing lost, ever (issue 11), end to end: a second bake waits for the lock, a write that
+# Nothing lost, ever, end to end: a second bake waits for the lock, a write that
 # fails (file size limit) keeps the previous set byte for byte, damage is reported and never
 # dropped, user files in --out survive, a bad --out fails before any work, outputs refuse
 # non-regular targets, and a failed write to stdout is an error.
@@ -55,7 +55,7 @@ if (ulimit -f 4; trap '' XFSZ; "$gen" --n 8 --out - >/dev/null 2>&1); then
 grep -q "File too large" "$dir/full.log" || say "no error naming the cause: $(tail -1 "$dir/full.log")"
 [ "$(sums)" = "$before" ] || say "a failed write changed the previous set"
 "$table" verify "$dir/t/manifest.json" >/dev/null || say "the previous set does not verify after a failed write"
-ls -a "$dir" | grep -q sbn-stage && say "staging directory left after a failed write"
+ls -a "$dir" "$dir/t" | grep -q -E 'sbn-stage|sbn-commit|sbn-new' && say "files of the failed write left behind"
 else
   echo "note: the Vulkan driver cannot run under ulimit -f 4 here; file-size-limit bakes skipped"
 fi
@@ -87,9 +87,18 @@ cp "$dir/manifest.keep" "$dir/t/manifest.json"
 "$bake" --sizes 24 --out "$dir/bad
 name" >/dev/null 2>"$dir/err"; rc=$?
 [ $rc -eq 2 ] && grep -q -- "--out: the directory name must be printable ASCII" "$dir/err" || say "newline in --out: exit $rc, $(cat "$dir/err")"
-mkdir -p "$dir/withsub/sub"
-"$bake" --sizes 24 "${quick[@]}" --out "$dir/withsub" >/dev/null 2>"$dir/err"; rc=$?
-[ $rc -eq 2 ] && grep -q "holds 'sub'" "$dir/err" || say "--out holding a directory: exit $rc, $(cat "$dir/err")"
+# A subdirectory of --out is left alone (the set is committed file by file inside --out).
+mkdir -p "$dir/withsub/sub"; echo kept >"$dir/withsub/sub/x"
+"$bake" --sizes 24 "${quick[@]}" --out "$dir/withsub" >/dev/null 2>"$dir/err" || say "--out holding a directory: $(cat "$dir/err")"
+[ "$(cat "$dir/withsub/sub/x")" = kept ] || say "a file in a subdirectory of --out changed"
+# --out through a symlink: "sl/../w" is the parent of sl's target (the kernel's reading);
+# the bake locks, reads and writes that one directory.
+mkdir -p "$dir/deep/inner" "$dir/w"; ln -s "$dir/deep/inner" "$dir/sl"
+"$bake" --sizes 24 "${quick[@]}" --out "$dir/sl/../w" >/dev/null 2>"$dir/err" || say "--out sl/../w: $(cat "$dir/err")"
+"$bake" --sizes 24,32 "${quick[@]}" --out "$dir/sl/../w" >/dev/null 2>"$dir/err" || say "--out sl/../w again: $(cat "$dir/err")"
+[ -z "$(ls -A "$dir/w")" ] || say "--out sl/../w wrote into the lexical directory"
+"$table" verify "$dir/deep/w/manifest.json" >/dev/null || say "--out sl/../w: the set does not verify"
+[ "$(grep -c '"n": ' "$dir/deep/w/manifest.json")" -eq 2 ] || say "--out sl/../w: the manifest lost a table"
 
 # Outputs refuse targets that are not regular files, and leave them as they were.
 mkfifo "$dir/fifo"; ln -s "$dir/elsewhere" "$dir/link"

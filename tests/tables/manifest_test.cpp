@@ -72,6 +72,23 @@ TEST(Manifest, ReadBackHasEveryField) {
   EXPECT_EQ(m.index_header, "sbn_tables.h");
 }
 
+// 20,000 nested arrays (40 KB): refused before nlohmann's recursive copies see them.
+TEST(Manifest, DeepNestingIsRefusedWithOneLine) {
+  auto dir = scratch_dir();
+  std::string deep = R"({"format": "sbn-table-manifest", "format_version": 1, "tuning": )";
+  deep += std::string(20000, '[') + std::string(20000, ']') + "}";
+  write_text(dir / "manifest.json", deep);
+  try {
+    read_manifest((dir / "manifest.json").string());
+    ADD_FAILURE() << "read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("JSON nests deeper than 128 levels"), std::string::npos) << e.what();
+  }
+  std::vector<std::string> problems = verify_manifest((dir / "manifest.json").string());
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_NE(problems[0].find("nests deeper"), std::string::npos) << problems[0];
+}
+
 TEST(Manifest, VerifyPassesOnAFreshSet) {
   auto dir = baked();
   EXPECT_EQ(verify_manifest((dir / "manifest.json").string()), std::vector<std::string>{});
