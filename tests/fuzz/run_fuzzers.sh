@@ -3,10 +3,11 @@
 # for a short while: SECONDS per target (default 10; run longer by hand, e.g. 600).
 # Objects are cached in WORK_DIR/obj and rebuilt when a source or a header it includes
 # changes (the glTF target compiles tinygltf, ~30 s of CPU, so only the first run pays).
-# Targets: the table loader, the --sizes parser, the glTF loader, manifest parse + verify.
-# usage: run_fuzzers.sh SOURCE_DIR WORK_DIR [SECONDS]
+# Targets: the table loader, the --sizes parser, the glTF loader, the image readers (PNG,
+# JPEG, EXR), manifest parse + verify.
+# usage: run_fuzzers.sh SOURCE_DIR WORK_DIR [SECONDS] [TARGET]  (TARGET: run only that one)
 set -euo pipefail
-src=$1 work=$2 secs=${3:-10}
+src=$1 work=$2 secs=${3:-10} only=${4:-}
 mkdir -p "$work/obj"
 flags=(-std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 inc=(-I"$src/src" -I"$src/baker" -I/usr/include/stb $(pkg-config --cflags OpenEXR))
@@ -39,17 +40,20 @@ link "$work/fuzz_gltf" "$src/tests/fuzz/fuzz_gltf.cpp" "$src/tests/fuzz/tinygltf
   "$src/src/render/image_decode.cpp" "$src/src/render/scene.cpp" "$src/src/render/image.cpp" \
   "$src/src/util/atomic_file.cpp" "$src/src/util/json_guard.cpp" -- $(pkg-config --libs OpenEXR) -lpng -ljpeg
 
+link "$work/fuzz_image" "$src/tests/fuzz/fuzz_image.cpp" "$src/src/render/image_decode.cpp" \
+  "$src/src/render/image.cpp" "$src/src/util/atomic_file.cpp" -- $(pkg-config --libs OpenEXR) -lpng -ljpeg
+
 link "$work/fuzz_manifest" "$src/tests/fuzz/fuzz_manifest.cpp" "$src/src/tables/manifest.cpp" \
   "$src/src/tables/table_loader.cpp" "$src/src/tables/table.cpp" "$src/src/tables/table_bin.cpp" \
   "$src/src/tables/table_header.cpp" "$src/src/tables/oct32.cpp" "$src/src/tables/sha256.cpp" \
-  "$src/src/util/directory_lock.cpp" "$src/src/util/directory_swap.cpp" "$src/src/util/fault_point.cpp" \
+  "$src/src/util/directory_lock.cpp" "$src/src/util/file_set_commit.cpp" "$src/src/util/fault_point.cpp" \
   "$src/src/util/atomic_file.cpp" "$src/src/util/hex.cpp" "$src/src/util/json_guard.cpp" -- -lcrypto
 
 # Seed corpora: real tables (and damaged copies of one), typical size specs, and for glTF
 # the committed regression set (tests/fuzz/gltf_corpus: part of the KhronosGroup
 # glTF-Validator test files, and crafted files for the overflows of issue 11).
-rm -rf "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf" "$work/corpus_manifest" "$work/set"
-mkdir -p "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf" "$work/corpus_manifest" "$work/set"
+rm -rf "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf" "$work/corpus_manifest" "$work/corpus_image" "$work/set"
+mkdir -p "$work/corpus_tables" "$work/corpus_sizes" "$work/corpus_gltf" "$work/corpus_manifest" "$work/corpus_image" "$work/set"
 cp "$src"/tables/sbn_0032.bin "$src"/tables/sbn_0064.bin "$work/corpus_tables/"
 head -c 100 "$src/tables/sbn_0032.bin" >"$work/corpus_tables/truncated.bin"
 i=0
@@ -57,6 +61,8 @@ for s in 32..4096 48,96,100..400:100 2 65536 4096..32 abc 0 32..64:0 1..8 7,7,7;
   printf '%s' "$s" >"$work/corpus_sizes/seed$i"; i=$((i + 1))
 done
 cp "$src"/tests/fuzz/gltf_corpus/* "$work/corpus_gltf/"
+rm -f "$work/corpus_gltf/README.md"
+cp "$src"/tests/fuzz/image_corpus/* "$src/scenes/shadows_texture0.png" "$work/corpus_image/"
 # The manifest target rewrites $work/set/manifest.json next to two real tables.
 cp "$src"/tables/sbn_0032.* "$src"/tables/sbn_0064.* "$src"/tables/sbn_tables.h "$work/set/"
 cp "$src/tables/manifest.json" "$work/corpus_manifest/committed.json"
@@ -69,6 +75,7 @@ export TMPDIR="$work"
 rm -rf "$work"/sbn-fuzz-gltf-*
 fuzz() {  # fuzz NAME ARGS...
   local name=$1; shift
+  [ -z "$only" ] || [ "$only" = "$name" ] || return 0
   if ! "$work/$name" -max_total_time="$secs" -print_final_stats=1 -artifact_prefix="$work/" "$@" >"$work/$name.log" 2>&1; then
     echo "FAIL: $name (report in $work/$name.log):"; tail -60 "$work/$name.log"; exit 1
   fi
@@ -76,5 +83,7 @@ fuzz() {  # fuzz NAME ARGS...
 }
 fuzz fuzz_table_loader -max_len=4096 "$work/corpus_tables"
 fuzz fuzz_size_spec -max_len=64 "$work/corpus_sizes"
-fuzz fuzz_gltf -max_len=16384 -rss_limit_mb=2048 "$work/corpus_gltf"
+# 256 KiB: room for 20,000 levels of nesting (40 KB) and data: URIs of whole images.
+fuzz fuzz_gltf -max_len=262144 -rss_limit_mb=2048 -dict="$src/tests/fuzz/gltf.dict" "$work/corpus_gltf"
+fuzz fuzz_image -max_len=65536 -rss_limit_mb=2048 -dict="$src/tests/fuzz/image.dict" "$work/corpus_image"
 fuzz fuzz_manifest -max_len=65536 "$work/corpus_manifest"
