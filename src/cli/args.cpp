@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -18,7 +19,16 @@ int finish_stdout(const char* tool, int rc) {
   return rc;
 }
 
+void ignore_write_signals() {
+  // A closed pipe (sbn-table dump | head) and a file size limit (prlimit --fsize) then fail
+  // the write with EPIPE / EFBIG, which the tools report in one line with exit 2, instead
+  // of killing the process (exit 141, 153).
+  std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGXFSZ, SIG_IGN);
+}
+
 int run_cli(const char* tool, int (*body)(int, char**), int argc, char** argv) {
+  ignore_write_signals();
   try {
     return finish_stdout(tool, body(argc, argv));
   } catch (const std::exception& e) {

@@ -28,6 +28,9 @@ uint64_t parse_integer(const std::string& option, const std::string& text, uint6
 // Flushes stdout; if that or an earlier write failed, prints "tool: cannot write to standard
 // output: ..." and returns 2 (or rc if it is already an error). Both wrappers call it.
 int finish_stdout(const char* tool, int rc);
+// SIGPIPE and SIGXFSZ ignored, so writes fail with an errno the tool reports (run_cli and
+// run_tool call it first).
+void ignore_write_signals();
 
 class Args {
  public:

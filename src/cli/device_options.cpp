@@ -43,6 +43,7 @@ DeviceSession open_device(const Args& args) {
 }
 
 int run_tool(const char* tool, int (*body)(int, char**), int argc, char** argv) {
+  ignore_write_signals();
   try {
     int rc = body(argc, argv);
     if (int errors = Instance::process_validation_errors()) {

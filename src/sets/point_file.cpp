@@ -1,5 +1,7 @@
 #include "sets/point_file.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -11,6 +13,9 @@
 namespace sbn {
 
 Points read_point_file(const std::string& path) {
+  struct stat st;  // a FIFO or device would block the read or never end: refused unopened
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw std::runtime_error("cannot read point file '" + path + "': not a regular file");
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read point file '" + path + "'");
   Points points;

@@ -1,5 +1,7 @@
 #include "table_loader.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -190,6 +192,8 @@ TableLoad parse_table(const void* data, size_t size) {
 }
 
 TableLoad load_table(const std::string& path) {
+  struct stat st;  // a FIFO or device would block the read or never end: refused unopened
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) return fail(TableError::CannotOpen, "not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) return fail(TableError::CannotOpen, "cannot open file");
   // Chunked read() (not istreambuf_iterator, which throws on a directory), stopping one

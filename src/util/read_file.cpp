@@ -1,11 +1,15 @@
 #include "util/read_file.h"
 
+#include <sys/stat.h>
+
 #include <fstream>
 #include <stdexcept>
 
 namespace sbn {
 
 std::string read_file_bytes(const std::string& path) {
+  struct stat st;  // a FIFO or device would block the read or never end: refused unopened
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) throw std::runtime_error("not a regular file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open file");
   std::string bytes;

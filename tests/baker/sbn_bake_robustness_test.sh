@@ -36,9 +36,9 @@ grep -q "N=24 current, kept" "$dir/wait.log" || say "second bake did not keep N=
 [ -e "$dir/t/sbn_2048.bin" ] && say "the killed bake wrote N=2048"
 [ -e "$dir/t/notes.tmp.txt" ] || say "a user's *.tmp.* file was deleted"
 
-# A write stopped by the file size limit keeps the previous set byte for byte: once as a
-# kill mid-file (SIGXFSZ), once as a failed write (EFBIG, SIGXFSZ ignored); the next run
-# completes.
+# A write stopped by the file size limit keeps the previous set byte for byte: the tools
+# ignore SIGXFSZ, so the write fails with EFBIG (also when the shell did not ignore it);
+# the next run completes.
 before=$(sums)
 # Mesa 25's lavapipe writes its shader cache, and (with the cache off) its compiled code,
 # through file mappings, and dies of SIGBUS past a small limit before sbn-bake writes
@@ -46,10 +46,11 @@ before=$(sums)
 # limit itself is tested without Vulkan in tables.Transaction (RLIMIT_FSIZE).
 export MESA_SHADER_CACHE_DISABLE=true
 if (ulimit -f 4; trap '' XFSZ; "$gen" --n 8 --out - >/dev/null 2>&1); then
-(ulimit -f 4; "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>/dev/null); rc=$?
-[ $rc -eq $((128 + $(kill -l XFSZ))) ] || say "bake past the file size limit: exit $rc, expected SIGXFSZ"
-[ "$(sums)" = "$before" ] || say "a write killed by SIGXFSZ changed the previous set"
-"$table" verify "$dir/t/manifest.json" >/dev/null || say "the previous set does not verify after SIGXFSZ"
+(ulimit -f 4; "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>"$dir/full.log"); rc=$?
+[ $rc -eq 2 ] || say "bake past the file size limit: exit $rc, expected 2 (SIGXFSZ is ignored, EFBIG reported)"
+grep -q "File too large" "$dir/full.log" || say "no error naming the cause: $(tail -1 "$dir/full.log")"
+[ "$(sums)" = "$before" ] || say "a write stopped by the file size limit changed the previous set"
+"$table" verify "$dir/t/manifest.json" >/dev/null || say "the previous set does not verify after the file size limit"
 (ulimit -f 4; trap '' XFSZ; "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>"$dir/full.log"); rc=$?
 [ $rc -eq 2 ] || say "a bake that could not write: exit $rc"
 grep -q "File too large" "$dir/full.log" || say "no error naming the cause: $(tail -1 "$dir/full.log")"
@@ -116,6 +117,22 @@ done
 "$gen" --method fibonacci --n 64 --out "$dir/p.txt" >/dev/null 2>&1
 "$eval" "$dir/p.txt" >/dev/full 2>"$dir/err"; rc=$?
 [ $rc -eq 2 ] && grep -q "cannot write to standard output" "$dir/err" || say "sbn-eval >/dev/full: exit $rc"
+
+# A closed pipe and a file size limit are one-line errors with exit 2, not deaths by
+# SIGPIPE (141) or SIGXFSZ (153).
+"$gen" --method fibonacci --n 5000 --out - 2>"$dir/err" | head -c 1 >/dev/null; rc=${PIPESTATUS[0]}
+[ $rc -eq 2 ] && grep -q "cannot write to standard output: Broken pipe" "$dir/err" || say "sbn-gen | head: exit $rc, $(cat "$dir/err")"
+if (ulimit -f 4; "$gen" --method fibonacci --n 8 --out - >/dev/null 2>&1); then
+  (ulimit -f 4; "$gen" --method fibonacci --n 2000 --out "$dir/big.txt" >/dev/null 2>"$dir/err"); rc=$?
+  [ $rc -eq 2 ] && grep -q "File too large" "$dir/err" || say "sbn-gen past ulimit -f: exit $rc, $(cat "$dir/err")"
+fi
+
+# FIFOs given as inputs are refused, not waited on for ever.
+mkfifo "$dir/in.fifo"
+timeout 20 "$eval" "$dir/in.fifo" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "not a regular file" "$dir/err" || say "sbn-eval FIFO: exit $rc, $(cat "$dir/err")"
+timeout 20 "$table" dump "$dir/in.fifo" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "not a regular file" "$dir/err" || say "sbn-table dump FIFO: exit $rc, $(cat "$dir/err")"
 
 # One point is not a point set; a garbage Vulkan driver manifest is named, not "out of memory".
 echo "0 0 1" >"$dir/one.txt"

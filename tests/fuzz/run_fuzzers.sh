@@ -79,7 +79,8 @@ fuzz() {  # fuzz NAME ARGS...
   if ! "$work/$name" -max_total_time="$secs" -print_final_stats=1 -artifact_prefix="$work/" "$@" >"$work/$name.log" 2>&1; then
     echo "FAIL: $name (report in $work/$name.log):"; tail -60 "$work/$name.log"; exit 1
   fi
-  echo "$name: $(grep -E 'stat::number_of_executed_units' "$work/$name.log" | tr -s ' ')"
+  echo "$name: $(grep -E 'stat::number_of_executed_units' "$work/$name.log" | tr -s ' '); last status:" \
+    "$(grep -E '^#[0-9]+' "$work/$name.log" | tail -1 | tr -s ' ')"
 }
 fuzz fuzz_table_loader -max_len=4096 "$work/corpus_tables"
 fuzz fuzz_size_spec -max_len=64 "$work/corpus_sizes"
