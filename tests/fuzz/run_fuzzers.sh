@@ -38,7 +38,8 @@ link "$work/fuzz_size_spec" "$src/tests/fuzz/fuzz_size_spec.cpp" "$src/baker/siz
 link "$work/fuzz_gltf" "$src/tests/fuzz/fuzz_gltf.cpp" "$src/tests/fuzz/tinygltf_impl.cpp" \
   "$src/src/render/gltf_reader.cpp" "$src/src/render/gltf_writer.cpp" "$src/src/render/gltf_files.cpp" \
   "$src/src/render/image_decode.cpp" "$src/src/render/scene.cpp" "$src/src/render/image.cpp" \
-  "$src/src/util/atomic_file.cpp" "$src/src/util/json_guard.cpp" -- $(pkg-config --libs OpenEXR) -lpng -ljpeg
+  "$src/src/util/atomic_file.cpp" "$src/src/util/json_guard.cpp" "$src/src/util/fault_point.cpp" \
+  -- $(pkg-config --libs OpenEXR) -lpng -ljpeg
 
 link "$work/fuzz_image" "$src/tests/fuzz/fuzz_image.cpp" "$src/src/render/image_decode.cpp" \
   "$src/src/render/image.cpp" "$src/src/util/atomic_file.cpp" -- $(pkg-config --libs OpenEXR) -lpng -ljpeg
