@@ -36,9 +36,9 @@ grep -q "N=24 current, kept" "$dir/wait.log" || say "second bake did not keep N=
 [ -e "$dir/t/sbn_2048.bin" ] && say "the killed bake wrote N=2048"
 [ -e "$dir/t/notes.tmp.txt" ] || say "a user's *.tmp.* file was deleted"
 
-# A write stopped by the file size limit keeps the previous set byte for byte: once as a
-# kill mid-file (SIGXFSZ), once as a failed write (EFBIG, SIGXFSZ ignored); the next run
-# completes.
+# A write stopped by the file size limit keeps the previous set byte for byte: the tools
+# ignore SIGXFSZ, so the write fails with EFBIG (also when the shell did not ignore it);
+# the next run completes.
 before=$(sums)
 # Mesa 25's lavapipe writes its shader cache, and (with the cache off) its compiled code,
 # through file mappings, and dies of SIGBUS past a small limit before sbn-bake writes
@@ -46,16 +46,17 @@ before=$(sums)
 # limit itself is tested without Vulkan in tables.Transaction (RLIMIT_FSIZE).
 export MESA_SHADER_CACHE_DISABLE=true
 if (ulimit -f 4; trap '' XFSZ; "$gen" --n 8 --out - >/dev/null 2>&1); then
-(ulimit -f 4; "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>/dev/null); rc=$?
-[ $rc -eq $((128 + $(kill -l XFSZ))) ] || say "bake past the file size limit: exit $rc, expected SIGXFSZ"
-[ "$(sums)" = "$before" ] || say "a write killed by SIGXFSZ changed the previous set"
-"$table" verify "$dir/t/manifest.json" >/dev/null || say "the previous set does not verify after SIGXFSZ"
+(ulimit -f 4; "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>"$dir/full.log"); rc=$?
+[ $rc -eq 2 ] || say "bake past the file size limit: exit $rc, expected 2 (SIGXFSZ is ignored, EFBIG reported)"
+grep -q "File too large" "$dir/full.log" || say "no error naming the cause: $(tail -1 "$dir/full.log")"
+[ "$(sums)" = "$before" ] || say "a write stopped by the file size limit changed the previous set"
+"$table" verify "$dir/t/manifest.json" >/dev/null || say "the previous set does not verify after the file size limit"
 (ulimit -f 4; trap '' XFSZ; "$bake" --sizes 48 "${quick[@]}" --out "$dir/t" 2>"$dir/full.log"); rc=$?
 [ $rc -eq 2 ] || say "a bake that could not write: exit $rc"
 grep -q "File too large" "$dir/full.log" || say "no error naming the cause: $(tail -1 "$dir/full.log")"
 [ "$(sums)" = "$before" ] || say "a failed write changed the previous set"
 "$table" verify "$dir/t/manifest.json" >/dev/null || say "the previous set does not verify after a failed write"
-ls -a "$dir" | grep -q sbn-stage && say "staging directory left after a failed write"
+ls -a "$dir" "$dir/t" | grep -q -E 'sbn-stage|sbn-commit|sbn-new' && say "files of the failed write left behind"
 else
   echo "note: the Vulkan driver cannot run under ulimit -f 4 here; file-size-limit bakes skipped"
 fi
@@ -87,9 +88,18 @@ cp "$dir/manifest.keep" "$dir/t/manifest.json"
 "$bake" --sizes 24 --out "$dir/bad
 name" >/dev/null 2>"$dir/err"; rc=$?
 [ $rc -eq 2 ] && grep -q -- "--out: the directory name must be printable ASCII" "$dir/err" || say "newline in --out: exit $rc, $(cat "$dir/err")"
-mkdir -p "$dir/withsub/sub"
-"$bake" --sizes 24 "${quick[@]}" --out "$dir/withsub" >/dev/null 2>"$dir/err"; rc=$?
-[ $rc -eq 2 ] && grep -q "holds 'sub'" "$dir/err" || say "--out holding a directory: exit $rc, $(cat "$dir/err")"
+# A subdirectory of --out is left alone (the set is committed file by file inside --out).
+mkdir -p "$dir/withsub/sub"; echo kept >"$dir/withsub/sub/x"
+"$bake" --sizes 24 "${quick[@]}" --out "$dir/withsub" >/dev/null 2>"$dir/err" || say "--out holding a directory: $(cat "$dir/err")"
+[ "$(cat "$dir/withsub/sub/x")" = kept ] || say "a file in a subdirectory of --out changed"
+# --out through a symlink: "sl/../w" is the parent of sl's target (the kernel's reading);
+# the bake locks, reads and writes that one directory.
+mkdir -p "$dir/deep/inner" "$dir/w"; ln -s "$dir/deep/inner" "$dir/sl"
+"$bake" --sizes 24 "${quick[@]}" --out "$dir/sl/../w" >/dev/null 2>"$dir/err" || say "--out sl/../w: $(cat "$dir/err")"
+"$bake" --sizes 24,32 "${quick[@]}" --out "$dir/sl/../w" >/dev/null 2>"$dir/err" || say "--out sl/../w again: $(cat "$dir/err")"
+[ -z "$(ls -A "$dir/w")" ] || say "--out sl/../w wrote into the lexical directory"
+"$table" verify "$dir/deep/w/manifest.json" >/dev/null || say "--out sl/../w: the set does not verify"
+[ "$(grep -c '"n": ' "$dir/deep/w/manifest.json")" -eq 2 ] || say "--out sl/../w: the manifest lost a table"
 
 # Outputs refuse targets that are not regular files, and leave them as they were.
 mkfifo "$dir/fifo"; ln -s "$dir/elsewhere" "$dir/link"
@@ -107,6 +117,22 @@ done
 "$gen" --method fibonacci --n 64 --out "$dir/p.txt" >/dev/null 2>&1
 "$eval" "$dir/p.txt" >/dev/full 2>"$dir/err"; rc=$?
 [ $rc -eq 2 ] && grep -q "cannot write to standard output" "$dir/err" || say "sbn-eval >/dev/full: exit $rc"
+
+# A closed pipe and a file size limit are one-line errors with exit 2, not deaths by
+# SIGPIPE (141) or SIGXFSZ (153).
+"$gen" --method fibonacci --n 5000 --out - 2>"$dir/err" | head -c 1 >/dev/null; rc=${PIPESTATUS[0]}
+[ $rc -eq 2 ] && grep -q "cannot write to standard output: Broken pipe" "$dir/err" || say "sbn-gen | head: exit $rc, $(cat "$dir/err")"
+if (ulimit -f 4; "$gen" --method fibonacci --n 8 --out - >/dev/null 2>&1); then
+  (ulimit -f 4; "$gen" --method fibonacci --n 2000 --out "$dir/big.txt" >/dev/null 2>"$dir/err"); rc=$?
+  [ $rc -eq 2 ] && grep -q "File too large" "$dir/err" || say "sbn-gen past ulimit -f: exit $rc, $(cat "$dir/err")"
+fi
+
+# FIFOs given as inputs are refused, not waited on for ever.
+mkfifo "$dir/in.fifo"
+timeout 20 "$eval" "$dir/in.fifo" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "not a regular file" "$dir/err" || say "sbn-eval FIFO: exit $rc, $(cat "$dir/err")"
+timeout 20 "$table" dump "$dir/in.fifo" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "not a regular file" "$dir/err" || say "sbn-table dump FIFO: exit $rc, $(cat "$dir/err")"
 
 # One point is not a point set; a garbage Vulkan driver manifest is named, not "out of memory".
 echo "0 0 1" >"$dir/one.txt"
