@@ -67,12 +67,18 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
   }
   nlohmann::json bands = nlohmann::json::array(), blocks = nlohmann::json::array();
   for (const RatioSummary& b : prefix_bands(e))
-    bands.push_back({{"from_k", b.from}, {"to_k", b.to}, {"median_ratio_to_optimum", b.median},
-                     {"worst_ratio_to_optimum", b.worst}, {"worst_k", b.worst_at}});
+    bands.push_back({{"from_k", b.from},
+                     {"to_k", b.to},
+                     {"median_ratio_to_optimum", b.median},
+                     {"worst_ratio_to_optimum", b.worst},
+                     {"worst_k", b.worst_at}});
   // Aligned blocks [tK, (t+1)K): what frame t of a renderer taking K directions a frame sees.
   for (const RatioSummary& b : block_summaries(points))
-    blocks.push_back({{"size", b.from}, {"count", b.count}, {"median_ratio_to_optimum", b.median},
-                      {"worst_ratio_to_optimum", b.worst}, {"worst_t", b.worst_at}});
+    blocks.push_back({{"size", b.from},
+                      {"count", b.count},
+                      {"median_ratio_to_optimum", b.median},
+                      {"worst_ratio_to_optimum", b.worst},
+                      {"worst_t", b.worst_at}});
   return {{"from_k", from},
           {"bands", bands},
           {"blocks", blocks},

@@ -49,9 +49,10 @@ const char* kHelp =
 
 int run(int argc, char** argv) {
   sbn::Args args(argc, argv,
-                 {"n", "seed", "candidates", "min-prefix", "every", "power-of-two", "full-set", "iterations", "stall",
-                  "out", "csv", "input", "only", "growth", "reorder", "final", "movable", "standalone", "label",
-                  "insertion", "pool", "block", "emphasis", "targets", "limit-scale", "full-limit"},
+                 {"n",          "seed",     "candidates", "min-prefix",  "every",     "power-of-two", "full-set",
+                  "iterations", "stall",    "out",        "csv",         "input",     "only",         "growth",
+                  "reorder",    "final",    "movable",    "standalone",  "label",     "insertion",    "pool",
+                  "block",      "emphasis", "targets",    "limit-scale", "full-limit"},
                  {"order", "help", "greedy-sequence"});
   if (args.has("help")) {
     std::fputs(kHelp, stdout);
@@ -146,7 +147,8 @@ int run(int argc, char** argv) {
   }
   double full_rs = standalone.count(n) ? e[n - 1] / standalone[n] : 0;
   for (const auto& b : sbn::prefix_bands(e))
-    std::fprintf(stderr, "  band [%u,%u]: median %.4f worst %.4f (k=%u)\n", b.from, b.to, b.median, b.worst, b.worst_at);
+    std::fprintf(stderr, "  band [%u,%u]: median %.4f worst %.4f (k=%u)\n", b.from, b.to, b.median, b.worst,
+                 b.worst_at);
   for (const auto& b : sbn::block_summaries(pts))
     std::fprintf(stderr, "  blocks K=%u x%u: median %.4f worst %.4f (t=%u)\n", b.from, b.count, b.median, b.worst,
                  b.worst_at);

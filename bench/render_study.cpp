@@ -20,8 +20,8 @@
 #include "render/renderer.h"
 #include "render/ssim.h"
 #include "render/variants.h"
-#include "study_inputs.h"
 #include "sets/named_sets.h"
+#include "study_inputs.h"
 
 namespace {
 
@@ -52,7 +52,8 @@ int study(int argc, char** argv) {
   using namespace sbn;
   using namespace sbn::render;
   std::set<std::string> options = {
-      "scene", "env", "out", "sets", "sizes", "rotations", "width", "height", "reference-directions", "exposure", "frame"};
+      "scene",    "env",  "out", "sets", "sizes", "rotations", "width", "height", "reference-directions",
+      "exposure", "frame"};
   std::set<std::string> flags = {"help"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);

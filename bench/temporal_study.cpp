@@ -40,8 +40,8 @@ const char* kHelp =
 int study(int argc, char** argv) {
   using namespace sbn;
   using namespace sbn::render;
-  std::set<std::string> options = {"scene", "env",    "sequence", "out",
-                                   "sizes", "frames", "width",    "height", "reference-directions"};
+  std::set<std::string> options = {
+      "scene", "env", "sequence", "out", "sizes", "frames", "width", "height", "reference-directions"};
   std::set<std::string> flags = {"help"};
   add_device_options(options, flags);
   Args args(argc, argv, options, flags);

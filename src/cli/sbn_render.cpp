@@ -156,9 +156,9 @@ int render_main(int argc, char** argv) {
     r = renderer.render(*table, ro);
     n = ro.sample_count ? ro.sample_count : table->n;
     name = !table->progressive ? std::string(table->name)
-           : ro.first_sample ? std::string(table->name) + " frame " + std::to_string(ro.first_sample / n) + " of " +
-                                   std::to_string(n)
-                             : std::string(table->name) + " first " + std::to_string(n);
+           : ro.first_sample
+               ? std::string(table->name) + " frame " + std::to_string(ro.first_sample / n) + " of " + std::to_string(n)
+               : std::string(table->name) + " first " + std::to_string(n);
     path = table->in_buffer ? "storage buffer" : "const array";
   }
   write_output_pair(prefix, encode_exr(r.image), encode_png(r.image, exposure));

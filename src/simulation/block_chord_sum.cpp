@@ -30,10 +30,9 @@ struct SharedBlockWeights {
   };
   Task task(long bi, long bj) const {
     const size_t stride = size_t(w.levels + 1);
-    const double ts =
-        bi == bj ? 0.0
-                 : w.shared[size_t(bi << PairWeights::kBlockRowsLog2) * stride +
-                            size_t(std::bit_width(uint64_t(bi ^ bj)) + PairWeights::kBlockRowsLog2)];
+    const double ts = bi == bj ? 0.0
+                               : w.shared[size_t(bi << PairWeights::kBlockRowsLog2) * stride +
+                                          size_t(std::bit_width(uint64_t(bi ^ bj)) + PairWeights::kBlockRowsLog2)];
     return {w.later.data(), w.shared.data(), stride, bi == bj, ts};
   }
 };

@@ -56,8 +56,10 @@ glm::dvec3 refine_greedy(const Points& points, glm::dvec3 q, double step) {
     if (!(gl > 0)) break;
     glm::dvec3 c = glm::normalize(q + (step / gl) * g);
     double v = chord_sum_to(points, c);
-    if (v > best) best = v, q = c, step *= 1.5;
-    else step *= 0.3;
+    if (v > best)
+      best = v, q = c, step *= 1.5;
+    else
+      step *= 0.3;
   }
   return q;
 }

@@ -20,14 +20,14 @@ enum class Insertion { LargestGap, GreedySum };
 
 struct ProgressiveOptions {
   Insertion insertion = Insertion::LargestGap;
-  uint32_t pool = 65536;        // GreedySum: random candidates, shared by all the points of a level
-  uint32_t first_level = 16;    // size of the first level
-  double growth = 2.0;          // each level this many times the last (rounded up)
-  uint64_t seed = 1;            // of the first level's random start and of the insertion candidates
-  uint32_t candidates = 8;      // random candidates per inserted point; the farthest from the set wins
-  uint32_t reorder_passes = 0;  // per level: reorder the new points by elimination, descend again
-  uint32_t movable_levels = 0;  // > 0: only the points of the last this-many levels move
-  uint32_t final_passes = 0;    // at the end: reorder every level's points by elimination, descend again
+  uint32_t pool = 65536;         // GreedySum: random candidates, shared by all the points of a level
+  uint32_t first_level = 16;     // size of the first level
+  double growth = 2.0;           // each level this many times the last (rounded up)
+  uint64_t seed = 1;             // of the first level's random start and of the insertion candidates
+  uint32_t candidates = 8;       // random candidates per inserted point; the farthest from the set wins
+  uint32_t reorder_passes = 0;   // per level: reorder the new points by elimination, descend again
+  uint32_t movable_levels = 0;   // > 0: only the points of the last this-many levels move
+  uint32_t final_passes = 0;     // at the end: reorder every level's points by elimination, descend again
   uint32_t emphasis_rounds = 0;  // per level: descend again this many times, each time with the
   double emphasis_power = 8;     // weights of a SubsetEmphasis round of this exponent
   EmphasisTargets targets;

@@ -43,7 +43,6 @@ double total_weight(size_t n, const SubsetWeights& w) {
   return total;
 }
 
-
 }  // namespace
 
 SubsetWeights subset_weights(size_t n, const PrefixWeights& w) {
@@ -122,8 +121,7 @@ ProgressiveResult descend_progressive(const Points& start, const std::vector<dou
   return descend_progressive(start, SubsetWeights{prefix_weights, {}}, s);
 }
 
-ProgressiveResult descend_progressive(const Points& start, const SubsetWeights& weights,
-                                      const ProgressiveSettings& s) {
+ProgressiveResult descend_progressive(const Points& start, const SubsetWeights& weights, const ProgressiveSettings& s) {
   const size_t n = start.size();
   if (n < 2) throw std::invalid_argument("descend_progressive: needs at least 2 points");
   if (weights.prefix.size() != n) throw std::invalid_argument("descend_progressive: one weight per prefix size");

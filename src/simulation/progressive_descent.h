@@ -35,7 +35,6 @@ struct SubsetWeights {
 };
 SubsetWeights subset_weights(size_t n, const PrefixWeights& w);
 
-
 struct ProgressiveSettings {
   uint32_t max_iterations = 3000;
   double objective_stall = 1e-9;  // stop once 10 iterations lowered the objective by less, relative

@@ -35,14 +35,14 @@ void SubsetEmphasis::update(const Points& points) {
       power_factor_[k - 1] = scaled(power_factor_[k - 1], r, targets_.power * targets_.standalone_ratio(k),
                                     power_ * targets_.limit_power_scale);
   }
-  full_factor_ = scaled(full_factor_, e[n_ - 1] / conjectured_optimum(n_), targets_.full * targets_.standalone_ratio(n_),
-                        power_ * targets_.limit_power_scale);
+  full_factor_ = scaled(full_factor_, e[n_ - 1] / conjectured_optimum(n_),
+                        targets_.full * targets_.standalone_ratio(n_), power_ * targets_.limit_power_scale);
   for (size_t m = 0; m < block_factor_.size(); ++m) {
     if (block_factor_[m].empty()) continue;
     std::vector<double> b = block_energies(points, uint32_t(1) << m);
     for (size_t t = 0; t < block_factor_[m].size() && t < b.size(); ++t)
-      block_factor_[m][t] = scaled(block_factor_[m][t], b[t] / conjectured_optimum(size_t(1) << m), targets_.block,
-                                   power_);
+      block_factor_[m][t] =
+          scaled(block_factor_[m][t], b[t] / conjectured_optimum(size_t(1) << m), targets_.block, power_);
   }
 }
 
@@ -63,8 +63,8 @@ SubsetWeights SubsetEmphasis::weights() const {
   for (uint32_t k = 1; k <= n_; ++k) {
     const double power_extra = with_powers[k - 1] - plain[k - 1];
     const double full_extra = all[k - 1] - with_powers[k - 1];
-    w.prefix[k - 1] = plain[k - 1] * prefix_factor_[k - 1] + power_extra * power_factor_[k - 1] +
-                      full_extra * full_factor_;
+    w.prefix[k - 1] =
+        plain[k - 1] * prefix_factor_[k - 1] + power_extra * power_factor_[k - 1] + full_extra * full_factor_;
   }
   for (size_t m = 0; m < w.block.size() && m < block_factor_.size(); ++m)
     for (size_t t = 0; t < w.block[m].size(); ++t) w.block[m][t] *= block_factor_[m][t];

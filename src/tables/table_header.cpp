@@ -116,7 +116,8 @@ std::string table_header_prologue(const Table& t, const HeaderOrigin& origin, ui
     h += "/* Frames: frame t of a renderer taking K directions a frame (K a power of two) is the aligned\n"
          " * block of points [t K, (t + 1) K), itself a good K-point set; the first F blocks together are\n"
          " * the prefix of F K points. BLOCK_OK(t, K): K a power of two and the block inside the table. */\n";
-    h += "#define " + M + "_BLOCK_OK(frame, count) \\\n  ((count) >= 1 && ((count) & ((count) - 1)) == 0 && (frame) < " + M +
+    h += "#define " + M +
+         "_BLOCK_OK(frame, count) \\\n  ((count) >= 1 && ((count) & ((count) - 1)) == 0 && (frame) < " + M +
          "_N / (count))\n";
     h += "#define " + M + "_BLOCK_SAMPLE(frame, count, i) " + M + "_SAMPLE((frame) * (count) + (i))\n\n";
   }

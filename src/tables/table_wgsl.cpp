@@ -31,8 +31,10 @@ std::string format_wgsl(const Table& t, const HeaderOrigin& origin) {
     w += "const " + M + "_PROGRESSIVE: bool = true;\n";
     w += "fn " + name + "_weight(count: u32) -> f32 { return 12.566370614359172 / f32(count); }\n";
     w += "// Frame t of K directions a frame (K a power of two): the aligned block [t K, (t + 1) K).\n";
-    w += "fn " + name + "_block_ok(frame: u32, count: u32) -> bool {\n  return count >= 1u && (count & (count - 1u)) == 0u && frame < " +
-         M + "_N / count;\n}\n";
+    w +=
+        "fn " + name +
+        "_block_ok(frame: u32, count: u32) -> bool {\n  return count >= 1u && (count & (count - 1u)) == 0u && frame < " +
+        M + "_N / count;\n}\n";
     w += "fn " + name + "_block_index(frame: u32, count: u32, i: u32) -> u32 { return frame * count + i; }\n";
   }
   w += "\n// Large N: bind the .bin payload (file bytes 56..end) as var<storage, read> array<" +

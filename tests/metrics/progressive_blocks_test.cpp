@@ -63,7 +63,8 @@ PairWeights some_pair_weights(size_t n) {
   for (size_t j = 0; j < n; ++j) w.later.push_back(1.0 + 0.01 * double(j % 7));
   w.shared.assign(n * size_t(w.levels + 1), 0.0);
   for (size_t i = 0; i < n; ++i)
-    for (int l = 0; l <= w.levels; ++l) w.shared[i * size_t(w.levels + 1) + size_t(l)] = 0.1 * l + 0.001 * double((i >> l) % 5);
+    for (int l = 0; l <= w.levels; ++l)
+      w.shared[i * size_t(w.levels + 1) + size_t(l)] = 0.1 * l + 0.001 * double((i >> l) % 5);
   return w;
 }
 
@@ -98,11 +99,11 @@ TEST(ProgressiveDescent, BlockObjectiveEqualsItsDefinitionAndFalls) {
   ASSERT_EQ(w.block.size(), 9u);
   EXPECT_TRUE(w.block[3].empty());  // K = 8 < min_prefix
   ASSERT_EQ(w.block[4].size(), 16u);
-  EXPECT_EQ(w.block[4][5], 8.0);    // K = 16: 1 x 16 / 2
+  EXPECT_EQ(w.block[4][5], 8.0);  // K = 16: 1 x 16 / 2
   ASSERT_EQ(w.block[7].size(), 2u);
   EXPECT_EQ(w.block[7][1], 64.0);   // K = 128 = N / 2
   EXPECT_TRUE(w.block[8].empty());  // K = N is the full set, not a block
-  double f = 0, total = 0;           // the objective written out from its definition
+  double f = 0, total = 0;          // the objective written out from its definition
   std::vector<double> e = prefix_energies(start);
   for (size_t k = 16; k <= n; ++k) f += std::pow(e[k - 1] / conjectured_optimum(k), 2), total += 1;
   for (uint32_t m = 4; m <= 7; ++m)

@@ -107,8 +107,8 @@ TEST(ProgressiveTable, CFrameMacrosCheckTheBlockAndIndexIt) {
              "  int frame = argc > 2 ? atoi(argv[1]) : -1, count = argc > 2 ? atoi(argv[2]) : 0;\n"
              "  if (!SBN_PROGRESSIVE_2000_BLOCK_OK(frame, count)) return 4;\n"
              "  printf(\"%.9g\\n\", SBN_PROGRESSIVE_2000_BLOCK_SAMPLE(frame, count, 1)[0]);\n  return 0;\n}\n");
-  std::string out, cmd = std::string(SBN_CC) + " -std=c99 -Wall -Wextra -Wpedantic -Werror -o " +
-                         (dir / "f").string() + " " + (dir / "frame.c").string();
+  std::string out, cmd = std::string(SBN_CC) + " -std=c99 -Wall -Wextra -Wpedantic -Werror -o " + (dir / "f").string() +
+                         " " + (dir / "frame.c").string();
   ASSERT_EQ(run_command(cmd, &out), 0) << out;
   Table t = progressive_table(2000);
   ASSERT_EQ(run_command((dir / "f").string() + " 3 16", &out), 0) << out;
