@@ -21,6 +21,20 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// A finished candidate: reported, and kept with its descended points and start if it is the
+// lowest so far. The candidate keeps its record, not its points.
+template <class Progress>
+void keep_if_lowest(TuneResult& result, Candidate& c, const Points& start, const Progress& progress) {
+  Points final_points = std::move(c.descent.points);
+  c.descent.points.clear();
+  progress(c);
+  if (c.energy < result.best.energy) {
+    result.best = c;
+    result.points = std::move(final_points);
+    result.start = start;
+  }
+}
+
 // Stage 1: the paper's dynamics from one start, until converged, plateau or the limit.
 Candidate run_dynamics(const Device& device, const TuneSettings& s, const std::string& start_name, const Points& start,
                        double qs, Points& out) {
@@ -65,15 +79,8 @@ TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
       c.builds = d.builds;
       c.dynamics_energy = d.energy_before;
       c.energy = d.approx_energy_after;
-      Points final_points = std::move(d.points);
       c.descent = d;
-      c.descent.points.clear();
-      progress(c);
-      if (c.energy < result.best.energy) {
-        result.best = c;
-        result.points = std::move(final_points);
-        result.start = start;
-      }
+      keep_if_lowest(result, c, start, progress);
       result.tried.push_back(c);
     }
     result.seconds = since(t0);
@@ -124,14 +131,7 @@ TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
     c.descent = descend_energy(sets[b], s.descent);
     c.descended = true;
     c.energy = c.descent.energy_after;
-    Points final_points = std::move(c.descent.points);
-    c.descent.points.clear();
-    progress(c);
-    if (c.energy < result.best.energy) {
-      result.best = c;
-      result.points = std::move(final_points);
-      result.start = start;
-    }
+    keep_if_lowest(result, c, start, progress);
     result.tried.insert(result.tried.end(), cands.begin(), cands.end());
   }
   result.seconds = since(t0);

@@ -3,10 +3,7 @@
 # verification, and a clean refusal of bad input.
 set -u
 bake=$1 table=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-fail=0
-say() { echo "FAIL: $*"; fail=1; }
+source "$(dirname "$0")/../support/cli_check.sh"
 
 # Two bakes with the same command line (the --out path is part of it, so the same
 # relative path from two working directories) give the same table bytes.

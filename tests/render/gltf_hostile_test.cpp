@@ -2,10 +2,12 @@
 // node DAGs, declared sizes far above the bytes, the JPEG that overflowed stb_image, FIFOs,
 // non-finite and negative values. Each must end in a one-line "PATH: problem" error, fast.
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "support/kill_at_fault.h"
 
 #include <chrono>
 #include <cmath>
@@ -261,21 +263,9 @@ TEST(GltfWrite, AKillAtAnyStepLeavesASceneThatLoads) {
   Scratch dir;
   const std::string path = textured_triangle(dir);
   const size_t old_triangles = load_gltf(path).triangle_count(), new_triangles = demo_scene().triangle_count();
-  static const char* target;
   for (const char* step : {"scene-interim", "scene-side-files", "scene-final"}) {
-    target = step;
-    pid_t child = fork();
-    if (child == 0) {
-      set_fault_hook([](const char* s, const char*) {
-        if (std::strcmp(s, target) == 0) ::kill(getpid(), SIGKILL);
-        return 0;
-      });
-      write_gltf(demo_scene_parts(), path);
-      _exit(0);
-    }
-    int status = 0;
-    ASSERT_EQ(waitpid(child, &status, 0), child);
-    ASSERT_TRUE(WIFSIGNALED(status)) << step;
+    const int status = sbn::test::run_killed_at(step, [&] { write_gltf(demo_scene_parts(), path); });
+    ASSERT_TRUE(status >= 0 && WIFSIGNALED(status)) << step;
     size_t got = load_gltf(path).triangle_count();
     EXPECT_TRUE(got == old_triangles || got == new_triangles) << "killed at " << step << ": " << got << " triangles";
     write_gltf(textured_triangle_parts(), path);  // back to the old scene for the next kill

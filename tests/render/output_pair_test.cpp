@@ -2,9 +2,11 @@
 // Failures are injected by making a target a directory, by fault points and by killing a
 // child process at a fault point.
 #include <gtest/gtest.h>
+
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "support/kill_at_fault.h"
 
 #include <cerrno>
 #include <cstring>
@@ -83,20 +85,8 @@ TEST(OutputPair, FifosAndSymlinksAreNotReplaced) {
 
 // A child writes a new pair and is killed at `step`; the next check finishes or undoes it.
 void kill_at(const std::string& prefix, const char* step) {
-  static const char* target;
-  target = step;
-  pid_t child = fork();
-  if (child == 0) {
-    set_fault_hook([](const char* s, const char*) {
-      if (std::strcmp(s, target) == 0) ::kill(getpid(), SIGKILL);
-      return 0;
-    });
-    write_output_pair(prefix, "new exr", "new png");
-    _exit(0);
-  }
-  int status = 0;
-  ASSERT_EQ(waitpid(child, &status, 0), child);
-  ASSERT_TRUE(WIFSIGNALED(status)) << step;
+  const int status = sbn::test::run_killed_at(step, [&] { write_output_pair(prefix, "new exr", "new png"); });
+  ASSERT_TRUE(status >= 0 && WIFSIGNALED(status)) << step;
 }
 
 TEST(OutputPair, AKillBetweenTheRenamesIsRolledForwardByTheNextRun) {

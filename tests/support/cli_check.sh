@@ -22,3 +22,6 @@ check_error() {
     echo "FAIL: $* -> rc=$rc, stderr: $(cat "$dir/err")"; fail=1
   fi
 }
+
+# say MESSAGE: report a failed expectation and carry on.
+say() { echo "FAIL: $*"; fail=1; }

@@ -107,40 +107,30 @@ ScratchDir bake_small_set() {
   return dir;
 }
 
-// The program prints the C checksum macro and writes every table's floats, in list order.
-const char* kDumpMain =
-    "#include <stdio.h>\n"
-    "#include \"sbn_tables.h\"\n"
-    "int main(int argc, char** argv) {\n"
-    "  FILE* f = argc > 1 ? fopen(argv[1], \"wb\") : NULL;\n"
-    "  int i;\n"
-    "  if (!f) return 3;\n"
-    "  for (i = 0; i < SBN_TABLES_COUNT; ++i)\n"
-    "    fwrite(sbn_tables_list[i].xyz, sizeof(float), 3 * sbn_tables_list[i].n, f);\n"
-    "  fclose(f);\n"
-    "  printf(\"%llx %u\\n\", (unsigned long long)SBN_2000_CHECKSUM, (unsigned)(sizeof sbn_0064 / sizeof sbn_0064[0]));\n"
-    "  return 0;\n"
-    "}\n";
-
-// The same for C89, which has no long long: the checksum halves instead of _CHECKSUM.
-const char* kDumpMainC89 =
-    "#include <stdio.h>\n"
-    "#include \"sbn_tables.h\"\n"
-    "int main(int argc, char** argv) {\n"
-    "  FILE* f = argc > 1 ? fopen(argv[1], \"wb\") : NULL;\n"
-    "  int i;\n"
-    "  if (!f) return 3;\n"
-    "  for (i = 0; i < SBN_TABLES_COUNT; ++i)\n"
-    "    fwrite(sbn_tables_list[i].xyz, sizeof(float), 3 * sbn_tables_list[i].n, f);\n"
-    "  fclose(f);\n"
+// The program writes every table's floats, in list order, then prints the checksum of
+// sbn_2000 (`print_checksum`, one statement) and the float count of sbn_0064.
+std::string dump_main(const std::string& print_checksum) {
+  return "#include <stdio.h>\n"
+         "#include \"sbn_tables.h\"\n"
+         "int main(int argc, char** argv) {\n"
+         "  FILE* f = argc > 1 ? fopen(argv[1], \"wb\") : NULL;\n"
+         "  int i;\n"
+         "  if (!f) return 3;\n"
+         "  for (i = 0; i < SBN_TABLES_COUNT; ++i)\n"
+         "    fwrite(sbn_tables_list[i].xyz, sizeof(float), 3 * sbn_tables_list[i].n, f);\n"
+         "  fclose(f);\n" +
+         print_checksum + "  return 0;\n}\n";
+}
+const std::string kDumpMain = dump_main(
+    "  printf(\"%llx %u\\n\", (unsigned long long)SBN_2000_CHECKSUM, (unsigned)(sizeof sbn_0064 / sizeof sbn_0064[0]));\n");
+// C89 has no long long: the checksum halves instead of _CHECKSUM.
+const std::string kDumpMainC89 = dump_main(
     "  printf(\"%lx%08lx %u\\n\", (unsigned long)SBN_2000_CHECKSUM_HI, (unsigned long)SBN_2000_CHECKSUM_LO,\n"
-    "         (unsigned)(sizeof sbn_0064 / sizeof sbn_0064[0]));\n"
-    "  return 0;\n"
-    "}\n";
+    "         (unsigned)(sizeof sbn_0064 / sizeof sbn_0064[0]));\n");
 
 // Strict flags as a renderer's build has them: the float literals must not narrow.
 void expect_compiled_dump_matches(const std::string& compiler, const std::string& flags, const std::string& ext,
-                                  const char* main_source = kDumpMain) {
+                                  const std::string& main_source = kDumpMain) {
   auto dir = bake_small_set();
   write_text(dir / ("main." + ext), main_source);
   std::string out, cmd = compiler + " " + flags + " -Wall -Wextra -Wpedantic -Wconversion -Werror -o " +

@@ -5,10 +5,7 @@
 # refusal writes nothing.
 set -u
 bake=$1 table=$2
-dir=$(mktemp -d)
-trap 'rm -rf "$dir"' EXIT
-fail=0
-say() { echo "FAIL: $*"; fail=1; }
+source "$(dirname "$0")/../support/cli_check.sh"
 
 "$bake" --sizes 24 --out "$dir/a" 2>"$dir/a.log" &
 pa=$!
