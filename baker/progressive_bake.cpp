@@ -93,8 +93,11 @@ ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
                                  const std::map<uint32_t, double>& standalone) {
   auto t0 = std::chrono::steady_clock::now();
   ProgressiveOptions o = options;
-  // The power-of-two and full-set targets are relative to the standalone tables of those sizes.
+  // The power-of-two and full-set targets are relative to the standalone tables of those sizes
+  // (the plain tables in the output directory; recorded in the tuning below).
   for (const auto& [k, e] : standalone) o.targets.standalone[k] = e / conjectured_optimum(k);
+  nlohmann::json used = nlohmann::json::object();
+  for (uint32_t k = 16; k <= n; k *= 2) used[std::to_string(k)] = o.targets.standalone_ratio(k);
   ProgressiveBuild b = build_progressive(n, o);
   ProgressiveBake out;
   for (const auto& p : b.points) out.points.push_back(glm::dvec3(glm::vec3(p)));  // as stored
@@ -112,6 +115,7 @@ ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   out.tuning = {{"method", "greedy insertion + prefix- and block-weighted eq. 4 descent, multiplicative-weight rounds"},
                 {"levels", levels},
+                {"standalone_ratios_targeted", used},
                 {"prefixes", prefix_report(out.points, standalone)},
                 {"seconds", ms(out.seconds)}};
   return out;

@@ -5,8 +5,8 @@
 # sky, for the progressive table's aligned blocks, spherical Fibonacci with a fresh random
 # rotation per frame, Owen-scrambled Sobol blocks and random points, REPETITIONS times each
 # (bench/temporal_sequences.py). Each frame and each running mean is compared with the
-# environment-quadrature reference (RMSE of the linear image). Writes docs/progressive/temporal_rows.csv,
-# docs/progressive/temporal_summary.csv and docs/progressive/temporal.svg.
+# environment-quadrature reference (RMSE of the linear image). Writes the rows to WORK/temporal_rows.csv,
+# and docs/progressive/temporal_summary.csv and docs/progressive/temporal.svg.
 # Environment: BUILD (build), WORK (BUILD/temporal), REPETITIONS (8), RES (64).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -27,7 +27,7 @@ hdri=$work/pkg/usr/share/blender/datafiles/studiolights/world
 [ -f "$work/sky12.exr" ] || "$sky" --out "$work/sky12.exr" >/dev/null
 envs="$hdri/forest.exr,$hdri/sunset.exr,$work/sky12.exr"
 python3 "$root/bench/temporal_sequences.py" "$root" "$work/seq" "$reps" 16,32
-rows=$root/docs/progressive/temporal_rows.csv
+rows=$work/temporal_rows.csv  # 1 MB: kept in the build directory
 rm -f "$rows"
 for k in 16 32; do
   seqs=""

@@ -50,6 +50,8 @@ grep -q '^#define SBN_PROGRESSIVE_0064_PROGRESSIVE 1$' "$dir/a/sbn_progressive_0
 grep -q "sbn_progressive" "$dir/a/sbn_tables.h" && say "the index header lists the progressive table"
 [ "$(od -An -tu4 -j20 -N4 "$dir/a/sbn_progressive_0064.bin" | tr -d ' ')" = 1 ] || say "flags word is not 1"
 grep -q "worst .* median" "$dir/logp" || say "--progressive did not report its prefixes"
+# The same inputs: the power-of-two and full-set targets are relative to the plain tables in --out.
+"$bake" --sizes 32 --out "$dir/p2" 2>/dev/null || say "plain bake into p2 failed"
 "$bake" --progressive --sizes 64 --out "$dir/p2" 2>/dev/null || say "second --progressive bake failed"
 cmp -s "$dir/a/sbn_progressive_0064.bin" "$dir/p2/sbn_progressive_0064.bin" || say "--progressive bytes differ between bakes"
 "$bake" --progressive --sizes 64 --out "$dir/a" 2>"$dir/logq" || say "--progressive re-run failed"

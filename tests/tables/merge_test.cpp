@@ -7,6 +7,7 @@
 
 #include <map>
 
+#include "committed_view.h"
 #include "table_fixtures.h"
 #include "tables/manifest.h"
 #include "tables/table_merge.h"
@@ -167,7 +168,8 @@ TEST(Merge, AKillAtEveryStepLeavesTheOldSetOrTheMergedOne) {
     int status = 0;
     ::waitpid(pid, &status, 0);
     ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << "step " << k;
-    const Files now = snapshot(out);
+    // What a reader sees: the journal may hold the rest of a committed merge for the next write.
+    const Files now = committed_view(out);
     const Files& merged_over_old = merged;  // the old set's files not in the new one are carried over
     old_kept += now == before;
     new_whole += now == merged_over_old;

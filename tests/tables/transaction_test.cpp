@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "committed_view.h"
 #include "table_fixtures.h"
 #include "tables/manifest.h"
 #include "util/directory_lock.h"
@@ -47,10 +48,6 @@ std::vector<TableSetEntry> new_set() {
   return {changed, {fibonacci_table(48)}, {fibonacci_table(64)}};
 }
 
-bool commit_file(const std::string& name) {
-  return name.rfind(kCommitJournalName, 0) == 0 ||
-         (name.size() > 8 && name[0] == '.' && name.compare(name.size() - 8, 8, ".sbn-new") == 0);
-}
 
 // Every entry of dir (hidden ones too) with its bytes, the commit's own files included.
 // (The lock file is left out: each locker writes its pid into it.)
@@ -59,29 +56,6 @@ Files snapshot(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().filename() != kLockFileName && e.is_regular_file())
       out[e.path().filename().string()] = read_text(e.path());
-  return out;
-}
-
-// What a reader sees: every file but the commit's own, each through open_committed.
-Files committed_view(const fs::path& dir) {
-  Files out;
-  int dirfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  const bool committed = fs::exists(dir / kCommitJournalName) &&
-                         read_text(dir / kCommitJournalName).rfind("sbn-commit 1 commit\n", 0) == 0;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    std::string name = e.path().filename().string();
-    if (committed && commit_file(name) && name.rfind(kCommitJournalName, 0) != 0)
-      name = name.substr(1, name.size() - 9);  // a staged new file: readers see it under its name
-    else if (name == kLockFileName || commit_file(name) || !e.is_regular_file())
-      continue;
-    int fd = open_committed(dirfd, name, O_RDONLY | O_CLOEXEC);
-    std::string bytes;
-    char buf[65536];
-    for (ssize_t got; fd >= 0 && (got = ::read(fd, buf, sizeof buf)) > 0;) bytes.append(buf, size_t(got));
-    if (fd >= 0) ::close(fd);
-    out[name] = bytes;
-  }
-  ::close(dirfd);
   return out;
 }
 
