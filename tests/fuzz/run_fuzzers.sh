@@ -46,7 +46,8 @@ link "$work/fuzz_image" "$src/tests/fuzz/fuzz_image.cpp" "$src/src/render/image_
 
 link "$work/fuzz_manifest" "$src/tests/fuzz/fuzz_manifest.cpp" "$src/src/tables/manifest.cpp" \
   "$src/src/tables/table_loader.cpp" "$src/src/tables/table.cpp" "$src/src/tables/table_bin.cpp" \
-  "$src/src/tables/table_header.cpp" "$src/src/tables/oct32.cpp" "$src/src/tables/sha256.cpp" \
+  "$src/src/tables/table_header.cpp" "$src/src/tables/table_files.cpp" "$src/src/tables/table_hlsl.cpp" \
+  "$src/src/tables/table_wgsl.cpp" "$src/src/tables/oct32.cpp" "$src/src/tables/sha256.cpp" \
   "$src/src/util/directory_lock.cpp" "$src/src/util/file_set_commit.cpp" "$src/src/util/fault_point.cpp" \
   "$src/src/util/atomic_file.cpp" "$src/src/util/hex.cpp" "$src/src/util/json_guard.cpp" -- -lcrypto
 
