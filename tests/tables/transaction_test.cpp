@@ -48,7 +48,6 @@ std::vector<TableSetEntry> new_set() {
   return {changed, {fibonacci_table(48)}, {fibonacci_table(64)}};
 }
 
-
 // Every entry of dir (hidden ones too) with its bytes, the commit's own files included.
 // (The lock file is left out: each locker writes its pid into it.)
 Files snapshot(const fs::path& dir) {
