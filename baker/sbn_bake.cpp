@@ -1,7 +1,9 @@
 // sbn-bake: bakes one tuned spherical blue noise set per size into tables a renderer embeds.
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -22,6 +24,18 @@
 #include "util/file_set_commit.h"
 
 namespace {
+
+// `word` as one POSIX shell word: as it is when it holds only characters the shell leaves
+// alone, else in single quotes (a ' inside as '\''), so the regenerating command written into
+// the headers runs as printed.
+std::string shell_word(const std::string& word) {
+  bool plain = !word.empty();
+  for (char c : word) plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || std::strchr("_./+-:@%,=", c));
+  if (plain) return word;
+  std::string q = "'";
+  for (char c : word) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
 
 const char* kVersion = "sbn-bake 0.1.0";
 
@@ -74,6 +88,9 @@ int bake(int argc, char** argv) {
   for (char c : out)
     if (c < 0x20 || c > 0x7e) throw UsageError("--out: the directory name must be printable ASCII");
   if (out.back() == '\\') throw UsageError("--out: the directory name must not end in '\\'");
+  // The headers' comments are /* */: a "*/" in the name would end one.
+  if (out.find("*/") != std::string::npos) throw UsageError("--out: the directory name must not contain '*/'");
+  const std::string out_arg = shell_word(out);  // as the regenerating command writes it
   TuneSettings settings;
   settings.law = parse_law(args.get("law", "inverse-square"));
   settings.max_iterations = uint32_t(args.integer("iterations", settings.max_iterations, 1, 1000000));
@@ -238,7 +255,7 @@ int bake(int argc, char** argv) {
                        "to re-bake them (nothing was changed)");
   }
 
-  TableSetOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out + setting_flags, kVersion,
+  TableSetOptions opts{"sbn-bake --sizes " + args.get("sizes", "") + " --out " + out_arg + setting_flags, kVersion,
                        "spherical blue noise"};
   // The whole set as one transaction (write_table_set), after every size: an interrupted bake
   // keeps what it finished.
@@ -300,7 +317,7 @@ int bake(int argc, char** argv) {
       b.tuning["settings"] = progressive_json;
       b.tuning["fibonacci_energy"] = fib;
       b.tuning["stages"] = nlohmann::json::array({{{"stage", "progressive-descent"}, {"method", "lbfgs-double"}}});
-      b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out + setting_flags;
+      b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out_arg + setting_flags;
       tables[{n, true}] = b;
       write_all();
       continue;
@@ -408,7 +425,7 @@ int bake(int argc, char** argv) {
                 {"fibonacci_energy", fib},
                 {"candidates", tried}};
     if (fast) b.tuning["fibonacci_energy_sum"] = "approximate";
-    b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out + setting_flags;
+    b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out_arg + setting_flags;
     tables[{n, false}] = b;
     // Written after every size: an interrupted bake keeps what it finished.
     write_all();

@@ -59,6 +59,13 @@ grep -q "current, kept" "$dir/logq" || say "--progressive re-run did not keep th
 "$bake" --progressive --law cosine --sizes 64 --out "$dir/a" >/dev/null 2>"$dir/err"; rc=$?
 [ $rc -eq 2 ] || say "--progressive --law: exit $rc"
 
+# A directory name with a space and a quote goes into the regenerating command as one shell
+# word; one holding "*/" (which would end the headers' comments) is refused.
+"$bake" --sizes 24 --out "$dir/sp ace'q" 2>/dev/null || say "bake into a name with a space failed"
+grep -qF " --out '$dir/sp ace'\''q'" "$dir/sp ace'q/sbn_0024.h" || say "regenerating command does not quote --out"
+"$bake" --sizes 24 --out "$dir/a*/b" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "must not contain" "$dir/err" || say "--out with */: exit $rc, $(cat "$dir/err")"
+
 # Bad input: one line, exit 2, nothing written.
 for spec in abc 0 4096..32 70000 32..64:0; do
   "$bake" --sizes "$spec" --out "$dir/bad" >"$dir/out" 2>"$dir/err"; rc=$?
