@@ -1,7 +1,9 @@
 // The near-linear pair sum of eq. 4 (simulation/fast_chord_sum) against the exact one, and the
 // descent on it (simulation/fast_energy_descent).
 #include <gtest/gtest.h>
+
 #include <omp.h>
+#include "support/soa.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -16,18 +18,12 @@
 namespace sbn {
 namespace {
 
-Soa soa(const Points& p) {
-  Soa s(p.size());
-  for (size_t i = 0; i < p.size(); ++i) s.x[i] = p[i].x, s.y[i] = p[i].y, s.z[i] = p[i].z;
-  return s;
-}
-
 struct Error {
   double sum, tangent;  // relative sum error; rms tangential gradient error over rms |gradient|
 };
 
 Error error_of(const Points& pts, const FastChordSettings& fs) {
-  Soa p = soa(pts), ge(pts.size()), gf(pts.size());
+  Soa p = test::to_soa(pts), ge(pts.size()), gf(pts.size());
   double se = chord_sum_and_gradient(p, ge);
   double sf = FastChordSum(p, fs).sum_and_gradient(p, gf);
   double t2 = 0, g2 = 0;
@@ -52,7 +48,7 @@ TEST(FastChordSum, ErrorFallsWithTheNodeCount) {
   // At N = 6000 cells of side 1/4 hold ~60 points: with up to 5 nodes per axis their pairs go
   // through the interpolation.
   Points pts = random_points(6000, 5);
-  Soa p = soa(pts);
+  Soa p = test::to_soa(pts);
   for (uint32_t q : {3u, 4u, 5u}) EXPECT_GT(FastChordSum(p, {q, 0.9, 32}).stats().far_pairs, 1000u) << q;
   Error coarse = error_of(pts, {3, 0.9, 32}), mid = error_of(pts, {4, 0.9, 32}), fine = error_of(pts, {5, 0.9, 32});
   EXPECT_LT(fine.tangent, 1e-3);
@@ -66,7 +62,7 @@ TEST(FastChordSum, GradientIsThatOfTheApproximateSum) {
   // With the structure fixed, moving one point along a tangent changes the approximate sum by
   // its gradient (the line search relies on it).
   Points pts = random_points(6000, 6);
-  Soa p = soa(pts), g(pts.size()), scratch(pts.size());
+  Soa p = test::to_soa(pts), g(pts.size()), scratch(pts.size());
   FastChordSum sum(p, {5, 0.9, 32});
   ASSERT_GT(sum.stats().far_pairs, 1000u);
   sum.sum_and_gradient(p, g);
@@ -86,7 +82,7 @@ TEST(FastChordSum, GradientIsThatOfTheApproximateSum) {
 
 TEST(FastChordSum, SameBytesForAnyThreadCount) {
   Points pts = random_points(5000, 7);
-  Soa p = soa(pts), a(pts.size()), b(pts.size());
+  Soa p = test::to_soa(pts), a(pts.size()), b(pts.size());
   FastChordSum sum(p, {6, 0.7, 16});
   int threads = omp_get_max_threads();
   omp_set_num_threads(1);
@@ -101,7 +97,7 @@ TEST(FastChordSum, SameBytesForAnyThreadCount) {
 }
 
 TEST(FastChordSum, RefusesBadSettingsAndSizes) {
-  Soa p = soa(random_points(100, 1)), g(100), small(50);
+  Soa p = test::to_soa(random_points(100, 1)), g(100), small(50);
   EXPECT_THROW(FastChordSum(p, {1, 0.7, 8}), std::invalid_argument);
   EXPECT_THROW(FastChordSum(p, {17, 0.7, 8}), std::invalid_argument);
   EXPECT_THROW(FastChordSum(p, {8, 1.0, 8}), std::invalid_argument);

@@ -3,6 +3,8 @@
 // blocks, and the greedy insertion.
 #include <gtest/gtest.h>
 
+#include "support/soa.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -19,11 +21,7 @@
 namespace sbn {
 namespace {
 
-Soa to_soa(const Points& p) {
-  Soa s(p.size());
-  for (size_t i = 0; i < p.size(); ++i) s.x[i] = p[i].x, s.y[i] = p[i].y, s.z[i] = p[i].z;
-  return s;
-}
+using test::to_soa;
 
 TEST(BlockEnergy, EveryCompleteBlockAgreesWithEnergyOfThatSlice) {
   Points p = random_points(100, 4);

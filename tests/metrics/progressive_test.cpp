@@ -2,6 +2,8 @@
 // weights, the elimination orders and the build's prefix quality.
 #include <gtest/gtest.h>
 
+#include "support/soa.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -43,11 +45,7 @@ TEST(PrefixEnergy, RatiosGiveTheWorstAndTheMedianPrefix) {
   EXPECT_THROW(prefix_ratios(e, 101), std::invalid_argument);
 }
 
-Soa to_soa(const Points& p) {
-  Soa s(p.size());
-  for (size_t i = 0; i < p.size(); ++i) s.x[i] = p[i].x, s.y[i] = p[i].y, s.z[i] = p[i].z;
-  return s;
-}
+using test::to_soa;
 
 TEST(WeightedChordSum, UnitWeightsGiveTheUnweightedSumBitForBit) {
   Soa p = to_soa(random_points(300, 3)), g1(300), g2(300);
