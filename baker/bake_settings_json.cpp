@@ -1,0 +1,66 @@
+#include "bake_settings_json.h"
+
+namespace sbn {
+
+nlohmann::json plain_settings_json(const TuneSettings& settings, uint32_t n, const std::string& device,
+                                   const std::string& tool_version) {
+  nlohmann::json j = {{"law", law_name(settings.law)},
+                      {"max_iterations", settings.max_iterations},
+                      {"tolerance", settings.tolerance},
+                      {"check_every", settings.check_every},
+                      {"plateau", settings.plateau},
+                      {"candidates_first_start", settings.steps_per_start},
+                      {"seed", settings.seed},
+                      {"descent",
+                       {{"method", "lbfgs-double"},
+                        {"max_iterations", settings.descent.max_iterations},
+                        {"energy_stall", settings.descent.energy_stall},
+                        {"memory", settings.descent.memory}}},
+                      {"device", device},
+                      {"tool_version", tool_version}};
+  // Above fast_above the descent runs on the near-linear sum: its settings are part of those
+  // sizes' settings (the smaller sizes keep the settings they were baked with).
+  if (n > settings.fast_above)
+    j["fast_descent"] = {{"above", settings.fast_above},
+                         {"nodes", settings.fast_sum.nodes},
+                         {"theta", settings.fast_sum.theta},
+                         {"leaf_size", settings.fast_sum.leaf_size},
+                         {"rebuild_spacings", settings.fast_rebuild_spacings}};
+  return j;
+}
+
+nlohmann::json progressive_settings_json(const ProgressiveOptions& options, const std::string& tool_version) {
+  const PrefixWeights& pw = options.weights;
+  return {{"method", "progressive"},
+          {"first_level", options.first_level},
+          {"growth", options.growth},
+          {"insertion", options.insertion == Insertion::GreedySum ? "greedy-chord-sum" : "largest-gap"},
+          {"pool", options.pool},
+          {"candidates", options.candidates},
+          {"reorder_passes", options.reorder_passes},
+          {"weights",
+           {{"min_prefix", pw.min_prefix},
+            {"every_prefix", pw.every_prefix},
+            {"power_of_two", pw.power_of_two},
+            {"full_set", pw.full_set},
+            {"block", pw.block}}},
+          {"emphasis",
+           {{"rounds", options.emphasis_rounds},
+            {"power", options.emphasis_power},
+            {"targets",
+             {{"prefix", options.targets.prefix},
+              {"block", options.targets.block},
+              {"power_of_two_to_standalone", options.targets.power},
+              {"full_to_standalone", options.targets.full},
+              {"limit_power_scale", options.targets.limit_power_scale},
+              {"full_limit_to_standalone", options.targets.full_limit}}}}},
+          {"seed", options.seed},
+          {"descent",
+           {{"method", "lbfgs-double"},
+            {"max_iterations", options.descent.max_iterations},
+            {"objective_stall", options.descent.objective_stall},
+            {"memory", options.descent.memory}}},
+          {"tool_version", tool_version}};
+}
+
+}  // namespace sbn

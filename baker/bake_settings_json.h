@@ -1,0 +1,20 @@
+#pragma once
+// The "settings" object of each manifest entry: everything that decides a table's points.
+// A table whose stored settings equal these is current and kept (unless --force).
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "simulation/progressive_build.h"
+#include "tuner.h"
+
+namespace sbn {
+
+// A plain table of size n, baked with `settings` on the device named `device`.
+nlohmann::json plain_settings_json(const TuneSettings& settings, uint32_t n, const std::string& device,
+                                   const std::string& tool_version);
+
+// A progressive table (no device: the descent runs on the CPU).
+nlohmann::json progressive_settings_json(const ProgressiveOptions& options, const std::string& tool_version);
+
+}  // namespace sbn

@@ -1,0 +1,103 @@
+#include "plain_entry.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "large_structure.h"
+#include "metrics/energy.h"
+#include "metrics/structure.h"
+
+namespace sbn {
+
+StoredTable plain_table(const TuneResult& r, uint32_t n, Law law) {
+  StoredTable s;
+  Table& t = s.table;
+  t.n = n;
+  t.qs = r.best.qs;
+  t.law = std::string(law_name(law));
+  t.xyz.reserve(3 * n);
+  for (const auto& p : r.points) {
+    glm::vec3 f(p);
+    t.xyz.insert(t.xyz.end(), {f.x, f.y, f.z});
+    s.unit.push_back(glm::dvec3(f));
+  }
+  auto tc = std::chrono::steady_clock::now();
+  t.energy = energy(s.unit);  // exact, on the stored floats: the one O(N^2) sum at the fast sizes
+  s.exact_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - tc).count();
+  return s;
+}
+
+namespace {
+
+double ms(double sec) { return std::round(sec * 1000) / 1000; }
+
+nlohmann::json descent_json(const DescentResult& d) {
+  return nlohmann::json{{"iterations", d.iterations}, {"evaluations", d.evaluations},   {"stop", d.stop},
+                        {"energy", d.energy_after},   {"gradient_rms", d.gradient_rms}, {"seconds", ms(d.seconds)}};
+}
+
+nlohmann::json candidates_json(const TuneResult& r) {
+  nlohmann::json tried = nlohmann::json::array();
+  for (const auto& c : r.tried) {
+    nlohmann::json t = {{"start", c.start},
+                        {"qs", c.qs},
+                        {"iterations", c.iterations},
+                        {"stop", c.stop},
+                        {"dynamics_energy", c.dynamics_energy},
+                        {"seconds", ms(c.seconds)}};
+    if (c.descended) t["descent"] = descent_json(c.descent);
+    if (c.fast) t["descent"]["builds"] = c.builds;
+    tried.push_back(t);
+  }
+  return tried;
+}
+
+nlohmann::json stages_json(const Candidate& best, Law law, const PlainTuning& t) {
+  nlohmann::json descent_stage = {{"stage", "eq4-descent"}, {"method", "lbfgs-double"}};
+  descent_stage.update(descent_json(best.descent));
+  if (t.fast) {
+    descent_stage["method"] = "lbfgs-double-fast-sum";
+    descent_stage["builds"] = best.builds;
+    descent_stage["energy_approximate"] = best.energy;
+    descent_stage["energy"] = t.exact_energy;
+    descent_stage["exact_check_seconds"] = ms(t.exact_seconds);
+    return nlohmann::json::array({descent_stage});
+  }
+  return nlohmann::json::array({{{"stage", "paper-dynamics"},
+                                 {"law", law_name(law)},
+                                 {"qs", best.qs},
+                                 {"iterations", best.iterations},
+                                 {"stop", best.stop},
+                                 {"energy", best.dynamics_energy},
+                                 {"seconds", ms(best.seconds)}},
+                                descent_stage});
+}
+
+}  // namespace
+
+nlohmann::json plain_tuning_json(const TuneResult& r, const Points& unit, Law law, const PlainTuning& t) {
+  // The candidates' JSON before the structure measure, and `unit` the buffer the energy read:
+  // the measure's last bits follow the heap layout (from the same points, N = 32's roughness
+  // was 26.507 or 26.126 with other allocations before it), so the order is the bake's as it was.
+  nlohmann::json tried = candidates_json(r);
+  StructureReport st = t.fast ? measure_structure_large(unit, r.start) : measure_structure(unit, r.start);
+  const Candidate& best = r.best;
+  nlohmann::json tuning = {{"settings", t.settings},
+                           {"start", best.start},
+                           {"stages", stages_json(best, law, t)},
+                           {"iterations", best.iterations},
+                           {"structure",
+                            {{"spectral_roughness", st.roughness},
+                             {"roughness_judged", st.roughness_judged},
+                             {"neighbour_memory", st.memory},
+                             {"antipodal_fraction", st.antipodal},
+                             {"structured", st.structured},
+                             {"verdict", st.verdict}}},
+                           {"seconds", ms(r.seconds)},
+                           {"fibonacci_energy", t.fibonacci_energy},
+                           {"candidates", tried}};
+  if (t.fast) tuning["fibonacci_energy_sum"] = "approximate";
+  return tuning;
+}
+
+}  // namespace sbn
