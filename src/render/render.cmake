@@ -189,7 +189,7 @@ add_dependencies(sbn_render sbn_render_shaders)
 target_link_libraries(sbn_render PUBLIC sbn_render_core sbn_device PRIVATE sbn_shader_interface)
 
 add_executable(sbn-render cli/sbn_render.cpp)
-target_link_libraries(sbn-render PRIVATE sbn_render sbn_cli)
+target_link_libraries(sbn-render PRIVATE sbn_render sbn_cli sbn_peers)
 add_executable(sbn-compare cli/sbn_compare.cpp)
 target_link_libraries(sbn-compare PRIVATE sbn_render_core sbn_args)
 add_executable(sbn-sky cli/sbn_sky.cpp)
