@@ -149,10 +149,143 @@ void write_gltf(const Scene& scene, const std::string& path) {
   write_gltf(parts, path);
 }
 
+namespace {
+
+// One material's triangles of a mesh with shared vertices: identical corners (position,
+// normal, uv) become one vertex.
+struct IndexedTriangles {
+  std::vector<float> pos, nor, uv;
+  std::vector<uint32_t> idx;
+};
+
+IndexedTriangles index_triangles(const Scene& mesh, uint32_t mat) {
+  IndexedTriangles m;
+  std::map<std::tuple<float, float, float, float, float, float, float, float>, uint32_t> seen;
+  for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+    if (mesh.material[t] != mat) continue;
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 &P = mesh.positions[3 * t + size_t(k)], &N = mesh.normals[3 * t + size_t(k)];
+      const glm::vec2& T = mesh.uvs[3 * t + size_t(k)];
+      auto key = std::make_tuple(P.x, P.y, P.z, N.x, N.y, N.z, T.x, T.y);
+      auto [it, fresh] = seen.emplace(key, uint32_t(m.pos.size() / 3));
+      if (fresh) {
+        m.pos.insert(m.pos.end(), {P.x, P.y, P.z});
+        m.nor.insert(m.nor.end(), {N.x, N.y, N.z});
+        m.uv.insert(m.uv.end(), {T.x, T.y});
+      }
+      m.idx.push_back(it->second);
+    }
+  }
+  return m;
+}
+
+// The primitive's accessors go into `bin`; m holds at least one triangle.
+nlohmann::json primitive_json(const IndexedTriangles& m, uint32_t mat, BinWriter& bin) {
+  size_t vcount = m.pos.size() / 3;
+  glm::vec3 lo(m.pos[0], m.pos[1], m.pos[2]), hi = lo;
+  for (size_t v = 0; v < vcount; ++v) {
+    glm::vec3 q(m.pos[3 * v], m.pos[3 * v + 1], m.pos[3 * v + 2]);
+    lo = glm::min(lo, q);
+    hi = glm::max(hi, q);
+  }
+  nlohmann::json attrs;
+  attrs["POSITION"] = bin.accessor(bin.view(m.pos.data(), m.pos.size() * 4, 34962), 5126, vcount, "VEC3",
+                                   {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}});
+  attrs["NORMAL"] = bin.accessor(bin.view(m.nor.data(), m.nor.size() * 4, 34962), 5126, vcount, "VEC3");
+  attrs["TEXCOORD_0"] = bin.accessor(bin.view(m.uv.data(), m.uv.size() * 4, 34962), 5126, vcount, "VEC2");
+  int indices;
+  if (vcount <= 65535) {
+    std::vector<uint16_t> i16(m.idx.begin(), m.idx.end());
+    indices = bin.accessor(bin.view(i16.data(), i16.size() * 2, 34963), 5123, i16.size(), "SCALAR");
+  } else {
+    indices = bin.accessor(bin.view(m.idx.data(), m.idx.size() * 4, 34963), 5125, m.idx.size(), "SCALAR");
+  }
+  return {{"attributes", attrs}, {"indices", indices}, {"material", mat}, {"mode", 4}};
+}
+
+nlohmann::json part_node(const ScenePart& part, size_t mesh) {
+  nlohmann::json node = {{"name", part.name}, {"mesh", mesh}};
+  if (part.translation != glm::vec3(0.0f))
+    node["translation"] = {part.translation.x, part.translation.y, part.translation.z};
+  if (part.rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f))
+    node["rotation"] = {part.rotation.x, part.rotation.y, part.rotation.z, part.rotation.w};
+  if (part.scale != glm::vec3(1.0f)) node["scale"] = {part.scale.x, part.scale.y, part.scale.z};
+  return node;
+}
+
+nlohmann::json camera_node(const Camera& c) {
+  glm::vec3 f = glm::normalize(c.forward), right = glm::normalize(glm::cross(f, c.up)), up = glm::cross(right, f);
+  glm::quat q = glm::quat_cast(glm::mat3(right, up, -f));
+  return {{"name", "camera"},
+          {"camera", 0},
+          {"translation", {c.position.x, c.position.y, c.position.z}},
+          {"rotation", {q.x, q.y, q.z, q.w}}};
+}
+
+nlohmann::json materials_json(const std::vector<Material>& materials) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const Material& m : materials) {
+    nlohmann::json pbr = {{"baseColorFactor", {m.base_color.r, m.base_color.g, m.base_color.b, m.base_color.a}},
+                          {"metallicFactor", 0.0},
+                          {"roughnessFactor", 1.0}};
+    if (m.texture >= 0) pbr["baseColorTexture"] = {{"index", m.texture}};
+    out.push_back({{"pbrMetallicRoughness", pbr}});
+  }
+  return out;
+}
+
+// images, samplers and textures into j; a .glb embeds the PNGs in `bin`, a .gltf names
+// them as side files STEM_textureK.png.
+void add_textures(const std::vector<Texture>& textures, bool glb, const std::string& stem, BinWriter& bin,
+                  nlohmann::json& j, std::vector<std::pair<std::string, std::string>>& side_files) {
+  nlohmann::json images = nlohmann::json::array(), texture_list = nlohmann::json::array(),
+                 samplers = nlohmann::json::array();
+  for (size_t i = 0; i < textures.size(); ++i) {
+    const Texture& t = textures[i];
+    std::string png = png_bytes(t);
+    if (glb) {
+      images.push_back({{"bufferView", bin.view(png.data(), png.size(), 0)}, {"mimeType", "image/png"}});
+    } else {
+      std::string name = stem + "_texture" + std::to_string(i) + ".png";
+      images.push_back({{"uri", name}});
+      side_files.emplace_back(name, png);
+    }
+    samplers.push_back({{"magFilter", 9729},
+                        {"minFilter", 9729},
+                        {"wrapS", t.clamp_s ? 33071 : 10497},
+                        {"wrapT", t.clamp_t ? 33071 : 10497}});
+    texture_list.push_back({{"source", i}, {"sampler", i}});
+  }
+  j["images"] = images;
+  j["samplers"] = samplers;
+  j["textures"] = texture_list;
+}
+
+// The binary container: header, JSON chunk (space-padded), BIN chunk.
+std::string glb_bytes(const nlohmann::json& j, const std::string& bin) {
+  std::string json = j.dump();
+  while (json.size() % 4) json.push_back(' ');
+  auto u32 = [](std::string& s, uint32_t v) {
+    for (int k = 0; k < 4; ++k) s.push_back(char((v >> (8 * k)) & 0xff));
+  };
+  std::string out;
+  u32(out, 0x46546C67u);  // "glTF"
+  u32(out, 2);
+  u32(out, uint32_t(12 + 8 + json.size() + 8 + bin.size()));
+  u32(out, uint32_t(json.size()));
+  u32(out, 0x4E4F534Au);  // "JSON"
+  out += json;
+  u32(out, uint32_t(bin.size()));
+  u32(out, 0x004E4942u);  // "BIN\0"
+  out += bin;
+  return out;
+}
+
+}  // namespace
+
 void write_gltf(const SceneParts& scene, const std::string& path) {
   const bool glb = ends_with(path, ".glb");
-  std::filesystem::path fs_path(path);
-  const std::string stem = fs_path.stem().string();
+  const std::string stem = std::filesystem::path(path).stem().string();
   BinWriter bin;
   nlohmann::json j;
   j["asset"] = {{"version", "2.0"}, {"generator", "sbn-make-scene"}};
@@ -160,101 +293,21 @@ void write_gltf(const SceneParts& scene, const std::string& path) {
   for (const ScenePart& part : scene.parts) {
     nlohmann::json prims = nlohmann::json::array();
     for (uint32_t mat = 0; mat < scene.materials.size(); ++mat) {
-      // Shared vertices: identical corners (position, normal, uv) become one vertex.
-      std::map<std::tuple<float, float, float, float, float, float, float, float>, uint32_t> seen;
-      std::vector<float> pos, nor, uv;
-      std::vector<uint32_t> idx;
-      for (size_t t = 0; t < part.mesh.triangle_count(); ++t) {
-        if (part.mesh.material[t] != mat) continue;
-        for (int k = 0; k < 3; ++k) {
-          const glm::vec3 &P = part.mesh.positions[3 * t + size_t(k)], &N = part.mesh.normals[3 * t + size_t(k)];
-          const glm::vec2& T = part.mesh.uvs[3 * t + size_t(k)];
-          auto key = std::make_tuple(P.x, P.y, P.z, N.x, N.y, N.z, T.x, T.y);
-          auto [it, fresh] = seen.emplace(key, uint32_t(pos.size() / 3));
-          if (fresh) {
-            pos.insert(pos.end(), {P.x, P.y, P.z});
-            nor.insert(nor.end(), {N.x, N.y, N.z});
-            uv.insert(uv.end(), {T.x, T.y});
-          }
-          idx.push_back(it->second);
-        }
-      }
-      if (idx.empty()) continue;
-      size_t vcount = pos.size() / 3;
-      glm::vec3 lo(pos[0], pos[1], pos[2]), hi = lo;
-      for (size_t v = 0; v < vcount; ++v) {
-        glm::vec3 q(pos[3 * v], pos[3 * v + 1], pos[3 * v + 2]);
-        lo = glm::min(lo, q);
-        hi = glm::max(hi, q);
-      }
-      nlohmann::json attrs;
-      attrs["POSITION"] = bin.accessor(bin.view(pos.data(), pos.size() * 4, 34962), 5126, vcount, "VEC3",
-                                       {{"min", {lo.x, lo.y, lo.z}}, {"max", {hi.x, hi.y, hi.z}}});
-      attrs["NORMAL"] = bin.accessor(bin.view(nor.data(), nor.size() * 4, 34962), 5126, vcount, "VEC3");
-      attrs["TEXCOORD_0"] = bin.accessor(bin.view(uv.data(), uv.size() * 4, 34962), 5126, vcount, "VEC2");
-      int indices;
-      if (vcount <= 65535) {
-        std::vector<uint16_t> i16(idx.begin(), idx.end());
-        indices = bin.accessor(bin.view(i16.data(), i16.size() * 2, 34963), 5123, i16.size(), "SCALAR");
-      } else {
-        indices = bin.accessor(bin.view(idx.data(), idx.size() * 4, 34963), 5125, idx.size(), "SCALAR");
-      }
-      prims.push_back({{"attributes", attrs}, {"indices", indices}, {"material", mat}, {"mode", 4}});
+      IndexedTriangles m = index_triangles(part.mesh, mat);
+      if (!m.idx.empty()) prims.push_back(primitive_json(m, mat, bin));
     }
     if (prims.empty()) continue;
     meshes.push_back({{"name", part.name}, {"primitives", prims}});
-    nlohmann::json node = {{"name", part.name}, {"mesh", meshes.size() - 1}};
-    if (part.translation != glm::vec3(0.0f))
-      node["translation"] = {part.translation.x, part.translation.y, part.translation.z};
-    if (part.rotation != glm::quat(1.0f, 0.0f, 0.0f, 0.0f))
-      node["rotation"] = {part.rotation.x, part.rotation.y, part.rotation.z, part.rotation.w};
-    if (part.scale != glm::vec3(1.0f)) node["scale"] = {part.scale.x, part.scale.y, part.scale.z};
     roots.push_back(nodes.size());
-    nodes.push_back(node);
+    nodes.push_back(part_node(part, meshes.size() - 1));
   }
   if (scene.camera) {
-    const Camera& c = *scene.camera;
-    glm::vec3 f = glm::normalize(c.forward), right = glm::normalize(glm::cross(f, c.up)), up = glm::cross(right, f);
-    glm::quat q = glm::quat_cast(glm::mat3(right, up, -f));
-    j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", c.yfov}, {"znear", 0.01}}}}};
+    j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", scene.camera->yfov}, {"znear", 0.01}}}}};
     roots.push_back(nodes.size());
-    nodes.push_back({{"name", "camera"},
-                     {"camera", 0},
-                     {"translation", {c.position.x, c.position.y, c.position.z}},
-                     {"rotation", {q.x, q.y, q.z, q.w}}});
-  }
-  nlohmann::json materials = nlohmann::json::array();
-  for (const Material& m : scene.materials) {
-    nlohmann::json pbr = {{"baseColorFactor", {m.base_color.r, m.base_color.g, m.base_color.b, m.base_color.a}},
-                          {"metallicFactor", 0.0},
-                          {"roughnessFactor", 1.0}};
-    if (m.texture >= 0) pbr["baseColorTexture"] = {{"index", m.texture}};
-    materials.push_back({{"pbrMetallicRoughness", pbr}});
+    nodes.push_back(camera_node(*scene.camera));
   }
   std::vector<std::pair<std::string, std::string>> side_files;  // name, bytes (for .gltf)
-  if (!scene.textures.empty()) {
-    nlohmann::json images = nlohmann::json::array(), textures = nlohmann::json::array(),
-                   samplers = nlohmann::json::array();
-    for (size_t i = 0; i < scene.textures.size(); ++i) {
-      const Texture& t = scene.textures[i];
-      std::string png = png_bytes(t);
-      if (glb) {
-        images.push_back({{"bufferView", bin.view(png.data(), png.size(), 0)}, {"mimeType", "image/png"}});
-      } else {
-        std::string name = stem + "_texture" + std::to_string(i) + ".png";
-        images.push_back({{"uri", name}});
-        side_files.emplace_back(name, png);
-      }
-      samplers.push_back({{"magFilter", 9729},
-                          {"minFilter", 9729},
-                          {"wrapS", t.clamp_s ? 33071 : 10497},
-                          {"wrapT", t.clamp_t ? 33071 : 10497}});
-      textures.push_back({{"source", i}, {"sampler", i}});
-    }
-    j["images"] = images;
-    j["samplers"] = samplers;
-    j["textures"] = textures;
-  }
+  if (!scene.textures.empty()) add_textures(scene.textures, glb, stem, bin, j, side_files);
   while (bin.bytes.size() % 4) bin.bytes.push_back('\0');
   nlohmann::json buffer = {{"byteLength", bin.bytes.size()}};
   if (!glb) {
@@ -264,31 +317,15 @@ void write_gltf(const SceneParts& scene, const std::string& path) {
   j["buffers"] = {buffer};
   j["bufferViews"] = bin.views;
   j["accessors"] = bin.accessors;
-  j["materials"] = materials;
+  j["materials"] = materials_json(scene.materials);
   j["meshes"] = meshes;
   j["nodes"] = nodes;
   j["scene"] = 0;
   j["scenes"] = {{{"nodes", roots}}};
-  if (glb) {
-    std::string json = j.dump();
-    while (json.size() % 4) json.push_back(' ');
-    auto u32 = [](std::string& s, uint32_t v) {
-      for (int k = 0; k < 4; ++k) s.push_back(char((v >> (8 * k)) & 0xff));
-    };
-    std::string out;
-    u32(out, 0x46546C67u);  // "glTF"
-    u32(out, 2);
-    u32(out, uint32_t(12 + 8 + json.size() + 8 + bin.bytes.size()));
-    u32(out, uint32_t(json.size()));
-    u32(out, 0x4E4F534Au);  // "JSON"
-    out += json;
-    u32(out, uint32_t(bin.bytes.size()));
-    u32(out, 0x004E4942u);  // "BIN\0"
-    out += bin.bytes;
-    write_file_atomically(path, out);
-  } else {
+  if (glb)
+    write_file_atomically(path, glb_bytes(j, bin.bytes));
+  else
     write_gltf_with_side_files(path, j, side_files);
-  }
 }
 
 }  // namespace sbn::render
