@@ -58,7 +58,7 @@ std::vector<float> scalar_accelerations(const NativeState& s) {
   std::vector<float> out(3 * n);
   for (uint32_t i = 0; i < n; ++i) {
     const float xi[3] = {s.x[i], s.y[i], s.z[i]};
-    float total[3] = {0, 0, 0}, comp[3] = {0, 0, 0};
+    si::vec3 total{0, 0, 0}, comp{0, 0, 0};
     for (uint32_t j0 = 0; j0 < n; j0 += si::BLOCK) {
       float part[3] = {0, 0, 0};
       for (uint32_t j = j0; j < std::min(j0 + si::BLOCK, n); ++j) {
@@ -72,20 +72,13 @@ std::vector<float> scalar_accelerations(const NativeState& s) {
         const float w = si::law_weight_over_sin(uint32_t(s.law), s.round_antipode, s2, cosv, chord2, s.pc.antipode);
         for (int k = 0; k < 3; ++k) part[k] += c[k] * w;
       }
-      for (int k = 0; k < 3; ++k) {  // Kahan
-        float y = part[k] - comp[k], t = total[k] + y;
-        comp[k] = (t - total[k]) - y;
-        total[k] = t;
-      }
+      si::kahan_add(total, comp, si::vec3{part[0], part[1], part[2]});
     }
-    float m = si::max(si::max(std::fabs(total[0]), std::fabs(total[1])), std::fabs(total[2]));
-    float len = 0.0f;
-    if (m > 0.0f) {
-      float u[3] = {total[0] / m, total[1] / m, total[2] / m};
-      len = m * std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-    }
+    const float len = si::safe_length(total);
     float f = len * s.pc.qs2 > s.pc.accel_cap ? s.pc.accel_cap / len : s.pc.qs2;
-    for (int k = 0; k < 3; ++k) out[3 * i + k] = f * total[k];
+    out[3 * i] = f * total.x;
+    out[3 * i + 1] = f * total.y;
+    out[3 * i + 2] = f * total.z;
   }
   return out;
 }

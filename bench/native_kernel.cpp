@@ -6,7 +6,8 @@
 // The arithmetic is shaders/accel.comp's and shaders/move.comp's, operation for operation,
 // in float32, with no fused multiply-add (the project builds with -ffp-contract=off and
 // lavapipe does not fuse either). The pair weight is the shader's own function
-// (law_weight_over_sin in shaders/sim_float.h); the push values come from sim_push(), as the
+// (law_weight_over_sin, kahan_add, safe_length and rotate_by_axis in shaders/sim_float.h,
+// on the lanes' components); the push values come from sim_push(), as the
 // device's do. In short:
 //   dv = x_j - x_i, c = cross(dv, x_i), s2 = dot(c, c), s = sqrt(s2), cos = dot(x_i, x_j);
 //   inverse square: theta = own atan2 (A&S 4.4.49), no floor; s_far = max(s, -cos * antipode)
@@ -44,7 +45,6 @@ constexpr int kTile = SBN_TILE;  // targets per tile (SIMD lanes x unroll)
 
 using si::max;
 inline float fsqrt_(float a) { return __builtin_sqrtf(a); }
-inline float fabs_(float a) { return __builtin_fabsf(a); }
 inline uint32_t umin_(uint32_t a, uint32_t b) { return b < a ? b : a; }
 
 // accel.comp's weight_over_sin: the shader's own function (shaders/sim_float.h) at a fixed
@@ -91,30 +91,19 @@ void accel_tile(const float* __restrict x, const float* __restrict y, const floa
         pz[t] += ccz * w;
       }
     }
-    // Kahan, as the shader's `precise` block (no reassociation: no -ffast-math here).
+    // The shader's kahan_add (no reassociation: no -ffast-math here).
 #pragma omp simd aligned(tx, ty, tz, cx, cy, cz, px, py, pz : 64)
     for (int t = 0; t < kTile; ++t) {
-      float yx = px[t] - cx[t], sx = tx[t] + yx;
-      cx[t] = (sx - tx[t]) - yx;
-      tx[t] = sx;
-      float yy = py[t] - cy[t], sy = ty[t] + yy;
-      cy[t] = (sy - ty[t]) - yy;
-      ty[t] = sy;
-      float yz = pz[t] - cz[t], sz = tz[t] + yz;
-      cz[t] = (sz - tz[t]) - yz;
-      tz[t] = sz;
+      si::vec3 total{tx[t], ty[t], tz[t]}, comp{cx[t], cy[t], cz[t]};
+      si::kahan_add(total, comp, si::vec3{px[t], py[t], pz[t]});
+      tx[t] = total.x, ty[t] = total.y, tz[t] = total.z;
+      cx[t] = comp.x, cy[t] = comp.y, cz[t] = comp.z;
     }
   }
   for (int t = 0; t < kTile; ++t) {
     uint32_t i = i0 + uint32_t(t);
     if (i >= n) break;
-    // No overflow in the squares, as the shader.
-    float m = max(max(fabs_(tx[t]), fabs_(ty[t])), fabs_(tz[t]));
-    float len = 0.0f;
-    if (m > 0.0f) {
-      float ux = tx[t] / m, uy = ty[t] / m, uz = tz[t] / m;
-      len = m * fsqrt_(ux * ux + uy * uy + uz * uz);
-    }
+    const float len = si::safe_length(si::vec3{tx[t], ty[t], tz[t]});  // no overflow in the squares
     float f = len * qs2 > cap ? cap / len : qs2;
     ax[i] = f * tx[t];
     ay[i] = f * ty[t];
@@ -155,26 +144,6 @@ void accelerate(const NativeState& s, float* ax, float* ay, float* az) {
   accelerate_by_law(s, ax, ay, az, std::make_index_sequence<kLaws.size()>());
 }
 
-// sim_common.glsl's rotate_by_axis, in float.
-inline void rotate_by_axis(float& x, float& y, float& z, float dx, float dy, float dz, float phi) {
-  if (phi <= 0.0f) return;
-  float phi2 = phi * phi;
-  float kx = dx / phi, ky = dy / phi, kz = dz / phi;
-  float s = phi * (1.0f - phi2 / 6.0f * (1.0f - phi2 / 20.0f * (1.0f - phi2 / 42.0f)));
-  float omc = phi2 / 2.0f * (1.0f - phi2 / 12.0f * (1.0f - phi2 / 30.0f));
-  float kdx = kx * x + ky * y + kz * z;
-  float c = 1.0f - omc;
-  // cross(k, x)
-  float qx = ky * z - kz * y, qy = kz * x - kx * z, qz = kx * y - ky * x;
-  float rx = x * c + qx * s + kx * (kdx * omc);
-  float ry = y * c + qy * s + ky * (kdx * omc);
-  float rz = z * c + qz * s + kz * (kdx * omc);
-  float inv = 1.0f / fsqrt_(rx * rx + ry * ry + rz * rz);
-  x = rx * inv;
-  y = ry * inv;
-  z = rz * inv;
-}
-
 float iterate(NativeState& s) {
   const long n = long(s.pc.n);
   const float dt = s.pc.dt, max_step = s.pc.max_step, h = 0.5f * dt * dt;
@@ -192,7 +161,8 @@ float iterate(NativeState& s) {
       dz *= f;
       len = max_step;
     }
-    rotate_by_axis(s.x[i], s.y[i], s.z[i], dx, dy, dz, len);
+    const si::vec3 r = si::rotate_by_axis(si::vec3{s.x[i], s.y[i], s.z[i]}, si::vec3{dx, dy, dz}, len);
+    s.x[i] = r.x, s.y[i] = r.y, s.z[i] = r.z;
     largest = max(largest, len);
   }
   // Step 2 (accel.comp, all pairs).

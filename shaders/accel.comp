@@ -16,9 +16,9 @@ layout(constant_id = SPEC_SUMMATION) const uint SUMMATION = SUMMATION_BLOCKED_KA
 layout(constant_id = SPEC_ROUND_ANTIPODE) const uint ROUND_ANTIPODE = 0u;
 // MAX_TARGETS, BLOCK and MIN_S2: sim_interface.h.
 
-// angle_between (the atan2 without the device's) and law_weight_over_sin (one branch per
-// LAW_*): sim_float.h, which the native transcriptions include too.
-#include "sim_float.h"
+// angle_between (the atan2 without the device's), law_weight_over_sin (one branch per
+// LAW_*), kahan_add and safe_length: sim_float.h (through sim_common.glsl), which the native
+// transcriptions include too.
 
 float weight_over_sin(float s2, float cosv, float chord2) {
   return law_weight_over_sin(LAW, ROUND_ANTIPODE != 0u, s2, cosv, chord2, pc.antipode);
@@ -59,10 +59,7 @@ void main() {
     // Kahan: the outer sum over blocks keeps float32 accuracy at large N.
     for (uint t = 0u; t < TARGETS; ++t) {
       if (SUMMATION == SUMMATION_BLOCKED_KAHAN) {
-        precise vec3 y = part[t] - comp[t];
-        precise vec3 s = total[t] + y;
-        comp[t] = (s - total[t]) - y;
-        total[t] = s;
+        kahan_add(total[t], comp[t], part[t]);
       } else {
         total[t] += part[t];
       }
@@ -84,9 +81,7 @@ void main() {
     if (i >= pc.n) break;
     // |a| capped at pc.accel_cap (direction kept): with it every product below and in
     // move.comp stays finite for any valid qs, dt and N. Below the cap this is qs2 * total.
-    vec3 tt = total[t];
-    float m = max(max(abs(tt.x), abs(tt.y)), abs(tt.z));
-    float len_total = m > 0.0 ? m * length(tt / m) : 0.0;  // no overflow in the squares
+    float len_total = safe_length(total[t]);  // no overflow in the squares
     vec3 a_new = (len_total * pc.qs2 > pc.accel_cap ? pc.accel_cap / len_total : pc.qs2) * total[t];
     if (pc.mode == MODE_INITIAL) {
       acc[i] = vec4(a_new, 0.0);
