@@ -28,7 +28,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # These apply to sbn's own directories only, never to a project that includes sbn.
 # -ffp-contract=off: the CPU twin and the table code must not fuse a*b+c, so their
 # arithmetic is the same on every compiler (lavapipe does not fuse either).
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off -fno-math-errno)
+# -Werror=switch -Werror=switch-enum: a switch over one of sbn's enums names every value
+# (even with a default), so a value added to an enum (a law of src/simulation/laws.h, a
+# TableError, an export format) that a switch lacks is a compile error. Vulkan's open enums
+# are mapped by tables, not switches (src/device/).
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -ffp-contract=off -fno-math-errno -Werror=switch
+                    -Werror=switch-enum)
 
 include(GNUInstallDirs)
 

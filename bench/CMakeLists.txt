@@ -14,9 +14,10 @@ list(JOIN SBN_NATIVE_FLAGS " " _flags)
 # The native kernel, compiled once per instruction-set variant (each its own symbol).
 add_library(sbn_bench_native OBJECT native_kernel.cpp native_kernel_512.cpp native_kernel_avx2.cpp
             native_common.cpp)
-# -Werror=switch: any switch over an enum here must name every value (the kernel picks its
-# law by a fold over kLaws, src/simulation/laws.h, so a new law needs no line here).
-target_compile_options(sbn_bench_native PRIVATE ${SBN_NATIVE_FLAGS} ${OpenMP_CXX_FLAGS} -Werror=switch)
+# The kernel picks its law by a fold over kLaws (src/simulation/laws.h), so a new law needs
+# no line here; a switch over an enum would have to name every value (-Werror=switch, the
+# top-level CMakeLists.txt).
+target_compile_options(sbn_bench_native PRIVATE ${SBN_NATIVE_FLAGS} ${OpenMP_CXX_FLAGS})
 target_link_libraries(sbn_bench_native PRIVATE sbn_simulation OpenMP::OpenMP_CXX)
 set_source_files_properties(native_kernel.cpp PROPERTIES COMPILE_DEFINITIONS
   "SBN_VARIANT=kNativeMarchNative;SBN_VARIANT_NAME=\"native\";SBN_VARIANT_FLAGS=\"${_flags}\"")

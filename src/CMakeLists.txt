@@ -17,9 +17,9 @@ target_link_libraries(sbn_device PUBLIC Vulkan::Vulkan)
 add_library(sbn_simulation STATIC simulation/params.cpp simulation/start.cpp simulation/simulation.cpp
             simulation/cpu_twin.cpp simulation/gpu_simulation.cpp)
 target_link_libraries(sbn_simulation PUBLIC sbn_device sbn_sets sbn_shader_interface PRIVATE sbn_shaders OpenMP::OpenMP_CXX)
-# The switches over sbn::Law name every law and have no default: with -Werror=switch a law
-# added to src/simulation/laws.h that a switch lacks is a compile error.
-target_compile_options(sbn_simulation PRIVATE -Werror=switch)
+# The switches over sbn::Law name every law and have no default: with -Werror=switch (the
+# top-level CMakeLists.txt) a law added to src/simulation/laws.h that a switch lacks is a
+# compile error.
 
 # The double-precision descent of eq. 4 (the bake's last stage): CPU only, no Vulkan.
 find_package(PkgConfig REQUIRED)

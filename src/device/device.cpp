@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <utility>
 
 #include "device/vk_check.h"
 
@@ -31,14 +32,17 @@ std::vector<DeviceInfo> infos_of(const std::vector<VkPhysicalDevice>& devices) {
   return out;
 }
 
+// A table, not a switch: Vulkan's enums are open, and any type not listed is "other".
 const char* type_name(VkPhysicalDeviceType t) {
-  switch (t) {
-    case VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU: return "integrated GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU: return "discrete GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU: return "virtual GPU";
-    case VK_PHYSICAL_DEVICE_TYPE_CPU: return "CPU";
-    default: return "other";
-  }
+  static constexpr std::pair<VkPhysicalDeviceType, const char*> kNames[] = {
+      {VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, "integrated GPU"},
+      {VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, "discrete GPU"},
+      {VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU, "virtual GPU"},
+      {VK_PHYSICAL_DEVICE_TYPE_CPU, "CPU"},
+  };
+  for (const auto& [type, name] : kNames)
+    if (type == t) return name;
+  return "other";
 }
 
 std::string lower(std::string s) {

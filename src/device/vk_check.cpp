@@ -1,6 +1,7 @@
 #include "device/vk_check.h"
 
 #include <atomic>
+#include <utility>
 
 namespace sbn {
 
@@ -16,31 +17,32 @@ VkResult vulkan_fault_at(const char* call) {
 }
 
 const char* vk_result_name(VkResult result) {
-  switch (result) {
-#define SBN_NAME(r) \
-  case r: return #r;
-    SBN_NAME(VK_SUCCESS)
-    SBN_NAME(VK_NOT_READY)
-    SBN_NAME(VK_TIMEOUT)
-    SBN_NAME(VK_INCOMPLETE)
-    SBN_NAME(VK_ERROR_OUT_OF_HOST_MEMORY)
-    SBN_NAME(VK_ERROR_OUT_OF_DEVICE_MEMORY)
-    SBN_NAME(VK_ERROR_INITIALIZATION_FAILED)
-    SBN_NAME(VK_ERROR_DEVICE_LOST)
-    SBN_NAME(VK_ERROR_MEMORY_MAP_FAILED)
-    SBN_NAME(VK_ERROR_LAYER_NOT_PRESENT)
-    SBN_NAME(VK_ERROR_EXTENSION_NOT_PRESENT)
-    SBN_NAME(VK_ERROR_FEATURE_NOT_PRESENT)
-    SBN_NAME(VK_ERROR_INCOMPATIBLE_DRIVER)
-    SBN_NAME(VK_ERROR_TOO_MANY_OBJECTS)
-    SBN_NAME(VK_ERROR_FORMAT_NOT_SUPPORTED)
-    SBN_NAME(VK_ERROR_FRAGMENTED_POOL)
-    SBN_NAME(VK_ERROR_UNKNOWN)
-    SBN_NAME(VK_ERROR_OUT_OF_POOL_MEMORY)
-    SBN_NAME(VK_ERROR_INVALID_EXTERNAL_HANDLE)
-#undef SBN_NAME
-    default: return "VK_ERROR_(unlisted)";
-  }
+  // A table, not a switch: VkResult is open (every header adds codes), so the unlisted ones
+  // need a fallback that -Wswitch-enum would not allow in a switch.
+  static constexpr std::pair<VkResult, const char*> kNames[] = {
+      {VK_SUCCESS, "VK_SUCCESS"},
+      {VK_NOT_READY, "VK_NOT_READY"},
+      {VK_TIMEOUT, "VK_TIMEOUT"},
+      {VK_INCOMPLETE, "VK_INCOMPLETE"},
+      {VK_ERROR_OUT_OF_HOST_MEMORY, "VK_ERROR_OUT_OF_HOST_MEMORY"},
+      {VK_ERROR_OUT_OF_DEVICE_MEMORY, "VK_ERROR_OUT_OF_DEVICE_MEMORY"},
+      {VK_ERROR_INITIALIZATION_FAILED, "VK_ERROR_INITIALIZATION_FAILED"},
+      {VK_ERROR_DEVICE_LOST, "VK_ERROR_DEVICE_LOST"},
+      {VK_ERROR_MEMORY_MAP_FAILED, "VK_ERROR_MEMORY_MAP_FAILED"},
+      {VK_ERROR_LAYER_NOT_PRESENT, "VK_ERROR_LAYER_NOT_PRESENT"},
+      {VK_ERROR_EXTENSION_NOT_PRESENT, "VK_ERROR_EXTENSION_NOT_PRESENT"},
+      {VK_ERROR_FEATURE_NOT_PRESENT, "VK_ERROR_FEATURE_NOT_PRESENT"},
+      {VK_ERROR_INCOMPATIBLE_DRIVER, "VK_ERROR_INCOMPATIBLE_DRIVER"},
+      {VK_ERROR_TOO_MANY_OBJECTS, "VK_ERROR_TOO_MANY_OBJECTS"},
+      {VK_ERROR_FORMAT_NOT_SUPPORTED, "VK_ERROR_FORMAT_NOT_SUPPORTED"},
+      {VK_ERROR_FRAGMENTED_POOL, "VK_ERROR_FRAGMENTED_POOL"},
+      {VK_ERROR_UNKNOWN, "VK_ERROR_UNKNOWN"},
+      {VK_ERROR_OUT_OF_POOL_MEMORY, "VK_ERROR_OUT_OF_POOL_MEMORY"},
+      {VK_ERROR_INVALID_EXTERNAL_HANDLE, "VK_ERROR_INVALID_EXTERNAL_HANDLE"},
+  };
+  for (const auto& [code, name] : kNames)
+    if (code == result) return name;
+  return "VK_ERROR_(unlisted)";
 }
 
 void throw_vk_error(VkResult result, const char* call, const char* file, int line) {
