@@ -12,7 +12,7 @@ packages=(cmake ninja-build g++ pkg-config googletest libgtest-dev
           mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
           glslang-tools glslang-dev spirv-tools libglm-dev nlohmann-json3-dev libssl-dev
           libtinygltf-dev libopenexr-dev libstb-dev libpng-dev libjpeg62-turbo-dev clang libclang-rt-dev
-          liblbfgs-dev clang-format python3)
+          liblbfgs-dev clang-format python3 python3-venv)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Fails (exit 1) when a C/C++ function in src/ or baker/ is longer than 80 lines, counted by
+# lizard from its first line to its closing brace, and names it. lizard is a PyPI package
+# (Debian has none; pmccabe, which Debian has, misses functions in this tree): it is
+# installed pinned into a venv outside the tree (python3-venv, .ci/setup.sh) rather than
+# into the system Python with pip --break-system-packages. A lizard already on PATH is used
+# as it is.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+MAX_LINES=${SBN_MAX_FUNCTION_LINES:-80}
+# Functions still over the limit, to be split; each stays reported, not counted as failing.
+KNOWN=("src/simulation/fast_chord_sum.cpp sbn::FastChordSum::FastChordSum"
+       "src/simulation/fast_chord_sum.cpp sbn::FastChordSum::sum_and_gradient"
+       "src/simulation/fast_energy_descent.cpp sbn::descend_energy_fast")
+if command -v lizard >/dev/null; then
+  lizard=lizard
+else
+  venv=${SBN_CI_VENV:-$HOME/.cache/sbn-ci/venv}
+  [ -x "$venv/bin/lizard" ] || { python3 -m venv "$venv" && "$venv/bin/pip" install -q lizard==1.26.1; }
+  lizard=$venv/bin/lizard
+fi
+mapfile -t files < <(git ls-files 'src/*.cpp' 'src/*.h' 'src/*.c' 'baker/*.cpp' 'baker/*.h')
+# -w: warnings only, one line per function over a threshold; -C 1000: complexity not judged.
+# lizard exits non-zero when it warns, so its status is not the verdict.
+report=$("$lizard" -L "$MAX_LINES" -C 1000 -w "${files[@]}" || true)
+failed=0
+while IFS= read -r line; do
+  [ -z "$line" ] && continue
+  # "FILE:LINE: warning: NAME has ... N length, ..."
+  file=${line%%:*}
+  name=$(sed -E 's/^[^ ]+ warning: (.*) has [0-9]+ NLOC.*/\1/' <<<"$line")
+  length=$(sed -E 's/.* ([0-9]+) length.*/\1/' <<<"$line")
+  known=0
+  for k in "${KNOWN[@]}"; do [ "$k" = "$file $name" ] && known=1; done
+  if [ $known = 1 ]; then
+    echo "function_length: known, to be split: $file $name ($length lines)"
+  else
+    echo "function_length: $file: $name is $length lines (at most $MAX_LINES)" >&2
+    failed=1
+  fi
+done <<<"$report"
+[ $failed = 0 ] || exit 1
+echo "function_length: no other function in src/ and baker/ over $MAX_LINES lines (${#files[@]} files)"
