@@ -52,6 +52,53 @@ void trace(Simulation& sim, const std::vector<uint32_t>& checkpoints, uint32_t l
   }
 }
 
+std::string samples_csv(const std::vector<Sample>& samples) {
+  std::string csv = "n,law,start,engine,iterations,seconds,energy,ratio_to_optimum\n";
+  char line[256];
+  for (const auto& x : samples) {
+    std::snprintf(line, sizeof line, "%u,%s,%s,%s,%u,%.4f,%.8e,%.6f\n", x.n, x.law.c_str(), x.start.c_str(),
+                  x.engine.c_str(), x.iterations, x.seconds, x.energy, x.energy / conjectured_optimum(x.n));
+    csv += line;
+  }
+  return csv;
+}
+
+// Time to reach within x% of the best energy any run reached at that N, one row per run.
+std::string samples_markdown(const std::vector<Sample>& samples) {
+  char line[256];
+  std::map<uint32_t, double> best;
+  for (const auto& x : samples)
+    if (!best.count(x.n) || x.energy < best[x.n]) best[x.n] = x.energy;
+  std::string md =
+      "| N | law | start | engine | best E of run | ratio to optimum | within 1% | within 0.1% | within 0.01% |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
+  for (size_t i = 0; i < samples.size();) {
+    size_t j = i;
+    while (j < samples.size() && samples[j].n == samples[i].n && samples[j].law == samples[i].law &&
+           samples[j].start == samples[i].start && samples[j].engine == samples[i].engine)
+      ++j;
+    double run_best = samples[i].energy;
+    for (size_t k = i; k < j; ++k) run_best = std::min(run_best, samples[k].energy);
+    std::string cells;
+    for (double tol : {1e-2, 1e-3, 1e-4}) {
+      std::string cell = "not reached";
+      for (size_t k = i; k < j; ++k)
+        if (samples[k].energy <= best[samples[i].n] * (1 + tol)) {
+          std::snprintf(line, sizeof line, "%u it, %.2f s", samples[k].iterations, samples[k].seconds);
+          cell = line;
+          break;
+        }
+      cells += " " + cell + " |";
+    }
+    std::snprintf(line, sizeof line, "| %u | %s | %s | %s | %.6e | %.5f |", samples[i].n, samples[i].law.c_str(),
+                  samples[i].start.c_str(), samples[i].engine.c_str(), run_best,
+                  run_best / conjectured_optimum(samples[i].n));
+    md += line + cells + "\n";
+    i = j;
+  }
+  return md;
+}
+
 int bench(int argc, char** argv) {
   std::set<std::string> options = {"sizes", "max-iterations", "twin-pairs", "csv", "markdown"};
   std::set<std::string> flags = {"help"};
@@ -93,46 +140,8 @@ int bench(int argc, char** argv) {
         }
       }
 
-  std::string csv = "n,law,start,engine,iterations,seconds,energy,ratio_to_optimum\n";
-  char line[256];
-  for (const auto& x : samples) {
-    std::snprintf(line, sizeof line, "%u,%s,%s,%s,%u,%.4f,%.8e,%.6f\n", x.n, x.law.c_str(), x.start.c_str(),
-                  x.engine.c_str(), x.iterations, x.seconds, x.energy, x.energy / conjectured_optimum(x.n));
-    csv += line;
-  }
-  if (args.has("csv")) write_file_atomically(args.get("csv", ""), csv);
-
-  // Time to reach within x% of the best energy any run reached at that N.
-  std::map<uint32_t, double> best;
-  for (const auto& x : samples)
-    if (!best.count(x.n) || x.energy < best[x.n]) best[x.n] = x.energy;
-  std::string md =
-      "| N | law | start | engine | best E of run | ratio to optimum | within 1% | within 0.1% | within 0.01% |\n"
-      "|---|---|---|---|---|---|---|---|---|\n";
-  for (size_t i = 0; i < samples.size();) {
-    size_t j = i;
-    while (j < samples.size() && samples[j].n == samples[i].n && samples[j].law == samples[i].law &&
-           samples[j].start == samples[i].start && samples[j].engine == samples[i].engine)
-      ++j;
-    double run_best = samples[i].energy;
-    for (size_t k = i; k < j; ++k) run_best = std::min(run_best, samples[k].energy);
-    std::string cells;
-    for (double tol : {1e-2, 1e-3, 1e-4}) {
-      std::string cell = "not reached";
-      for (size_t k = i; k < j; ++k)
-        if (samples[k].energy <= best[samples[i].n] * (1 + tol)) {
-          std::snprintf(line, sizeof line, "%u it, %.2f s", samples[k].iterations, samples[k].seconds);
-          cell = line;
-          break;
-        }
-      cells += " " + cell + " |";
-    }
-    std::snprintf(line, sizeof line, "| %u | %s | %s | %s | %.6e | %.5f |", samples[i].n, samples[i].law.c_str(),
-                  samples[i].start.c_str(), samples[i].engine.c_str(), run_best,
-                  run_best / conjectured_optimum(samples[i].n));
-    md += line + cells + "\n";
-    i = j;
-  }
+  if (args.has("csv")) write_file_atomically(args.get("csv", ""), samples_csv(samples));
+  const std::string md = samples_markdown(samples);
   if (args.has("markdown")) write_file_atomically(args.get("markdown", ""), md);
   std::printf("%s", md.c_str());
   return 0;

@@ -47,18 +47,8 @@ const char* kHelp =
     "  --csv OUT           every prefix's energy and ratio   --out OUT        the points\n"
     "  --label L           first CSV field\n";
 
-int run(int argc, char** argv) {
-  sbn::Args args(argc, argv,
-                 {"n",          "seed",     "candidates", "min-prefix",  "every",     "power-of-two", "full-set",
-                  "iterations", "stall",    "out",        "csv",         "input",     "only",         "growth",
-                  "reorder",    "final",    "movable",    "standalone",  "label",     "insertion",    "pool",
-                  "block",      "emphasis", "targets",    "limit-scale", "full-limit"},
-                 {"order", "help", "greedy-sequence"});
-  if (args.has("help")) {
-    std::fputs(kHelp, stdout);
-    return 0;
-  }
-  uint32_t n = uint32_t(args.integer("n", 1024, 16, 65536));
+// Every option but the input: the build's settings.
+sbn::ProgressiveOptions parse_options(const sbn::Args& args) {
   sbn::ProgressiveOptions o;
   o.seed = uint64_t(args.integer("seed", 1, 0, 1 << 30));
   o.candidates = uint32_t(args.integer("candidates", 8, 1, 1000));
@@ -91,7 +81,10 @@ int run(int argc, char** argv) {
   o.descent.max_iterations = uint32_t(args.integer("iterations", 3000, 1, 1000000));
   o.descent.objective_stall = args.number("stall", 1e-9, 0, 1);
   o.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
-  // Standalone energies ("n energy" lines): the best single set of each size we have.
+  return o;
+}
+
+std::map<uint32_t, double> read_standalone(const sbn::Args& args) {
   std::map<uint32_t, double> standalone;
   if (args.has("standalone")) {
     std::ifstream in(args.get("standalone", ""));
@@ -100,10 +93,12 @@ int run(int argc, char** argv) {
     double ek;
     while (in >> k >> ek) standalone[k] = ek;
   }
-  for (const auto& [k, ek] : standalone) o.targets.standalone[k] = ek / sbn::conjectured_optimum(k);
+  return standalone;
+}
 
+// The ordered points: the greedy sequence, FILE descended (or as given), or a build.
+sbn::Points make_points(const sbn::Args& args, const sbn::ProgressiveOptions& o, uint32_t n, double& seconds) {
   sbn::Points pts;
-  double seconds = 0;
   if (args.has("greedy-sequence")) {
     auto t0 = std::chrono::steady_clock::now();
     sbn::insert_greedy(pts, n, o.pool, o.seed);
@@ -128,8 +123,14 @@ int run(int argc, char** argv) {
     pts = b.points;
     seconds = b.seconds;
   }
-  n = uint32_t(pts.size());
-  if (n < 16) throw sbn::UsageError("the report starts at k = 16: give at least 16 points");
+  return pts;
+}
+
+// The per-prefix CSV (returned), the power-of-two, band and block lines (stderr) and the one
+// summary row (stdout).
+std::string report(const sbn::Args& args, const sbn::Points& pts, const std::map<uint32_t, double>& standalone,
+                   double seconds) {
+  const uint32_t n = uint32_t(pts.size());
   std::vector<double> e = sbn::prefix_energies(pts);
   const sbn::PrefixRatios ratios = sbn::prefix_ratios(e, 16);
   std::string csv = "k,energy,ratio_to_conjectured\n";
@@ -141,11 +142,11 @@ int run(int argc, char** argv) {
   double worst_pow2 = 0;
   uint32_t worst_pow2_k = 0;
   for (uint32_t k = 16; k <= n; k *= 2) {
-    double rs = standalone.count(k) ? e[k - 1] / standalone[k] : 0;
+    double rs = standalone.count(k) ? e[k - 1] / standalone.at(k) : 0;
     if (k < n && rs > worst_pow2) worst_pow2 = rs, worst_pow2_k = k;
     std::fprintf(stderr, "  k=%u ratio=%.5f to_standalone=%.5f\n", k, ratios.ratio[k - 16], rs);
   }
-  double full_rs = standalone.count(n) ? e[n - 1] / standalone[n] : 0;
+  double full_rs = standalone.count(n) ? e[n - 1] / standalone.at(n) : 0;
   for (const auto& b : sbn::prefix_bands(e))
     std::fprintf(stderr, "  band [%u,%u]: median %.4f worst %.4f (k=%u)\n", b.from, b.to, b.median, b.worst,
                  b.worst_at);
@@ -155,6 +156,29 @@ int run(int argc, char** argv) {
   // One CSV row: label,N,seconds,worst_ratio,worst_k,median_ratio,worst_pow2_to_standalone,its k,full_to_standalone
   std::printf("%s,%u,%.1f,%.5f,%u,%.5f,%.5f,%u,%.5f\n", args.get("label", "-").c_str(), n, seconds, ratios.worst,
               ratios.worst_k, ratios.median, worst_pow2, worst_pow2_k, full_rs);
+  return csv;
+}
+
+int run(int argc, char** argv) {
+  sbn::Args args(argc, argv,
+                 {"n",          "seed",     "candidates", "min-prefix",  "every",     "power-of-two", "full-set",
+                  "iterations", "stall",    "out",        "csv",         "input",     "only",         "growth",
+                  "reorder",    "final",    "movable",    "standalone",  "label",     "insertion",    "pool",
+                  "block",      "emphasis", "targets",    "limit-scale", "full-limit"},
+                 {"order", "help", "greedy-sequence"});
+  if (args.has("help")) {
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  const uint32_t n = uint32_t(args.integer("n", 1024, 16, 65536));
+  sbn::ProgressiveOptions o = parse_options(args);
+  // Standalone energies ("n energy" lines): the best single set of each size we have.
+  const std::map<uint32_t, double> standalone = read_standalone(args);
+  for (const auto& [k, ek] : standalone) o.targets.standalone[k] = ek / sbn::conjectured_optimum(k);
+  double seconds = 0;
+  const sbn::Points pts = make_points(args, o, n, seconds);
+  if (pts.size() < 16) throw sbn::UsageError("the report starts at k = 16: give at least 16 points");
+  const std::string csv = report(args, pts, standalone, seconds);
   if (args.has("csv")) sbn::write_file_atomically(args.get("csv", ""), csv);
   if (args.has("out")) sbn::write_point_file(args.get("out", ""), pts);
   return 0;

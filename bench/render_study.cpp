@@ -48,6 +48,75 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+using Variants = std::vector<std::pair<const sbn::render::TableVariant*, uint32_t>>;
+
+// What every image of the study shares.
+struct StudySettings {
+  Variants variants;  // (variant, directions): a progressive set's one table serves every size as a prefix
+  uint32_t rotations = 16;
+  uint32_t frame = 0;
+  float exposure = 1.0f;
+  sbn::render::RenderOptions base;
+  sbn::render::QuadratureParams reference, check;
+};
+
+// The CSV rows of one scene and environment.
+struct Rows {
+  std::ofstream& out;
+  const std::string& scene;
+  std::string env;
+  void row(const char* regime, const std::string& set, uint32_t n, uint32_t rotation, const sbn::render::Comparison& c,
+           double seconds) {
+    char line[256];
+    std::snprintf(line, sizeof line, "%s,%s,%s,%s,%u,%u,%.6f,%.6g,%.4f\n", scene.c_str(), env.c_str(), regime,
+                  set.c_str(), n, rotation, c.ssim, c.rmse, seconds);
+    out << line;
+    out.flush();
+  }
+};
+
+// One image against the reference: its row, with the time it took to render.
+void measure(sbn::render::Renderer& renderer, Rows& rows, const char* regime, const sbn::render::TableVariant& v,
+             const sbn::render::RenderOptions& o, uint32_t rotation, const sbn::render::Image& reference,
+             float exposure) {
+  auto t0 = std::chrono::steady_clock::now();
+  sbn::render::Image image = renderer.render(v, o).image;
+  const double seconds = seconds_since(t0);
+  rows.row(regime, v.set, o.sample_count ? o.sample_count : v.n, rotation,
+           sbn::render::compare(image, reference, exposure), seconds);
+}
+
+// The reference, its check against a finer one, then every variant stored and rotated.
+void study_environment(sbn::render::Renderer& renderer, Rows& rows, const sbn::render::Image& env,
+                       const StudySettings& st) {
+  using namespace sbn::render;
+  renderer.set_environment(env);
+  auto t0 = std::chrono::steady_clock::now();
+  Image reference = renderer.render(environment_quadrature(env, st.reference), st.base).image;
+  const double reference_seconds = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  Image fine = renderer.render(environment_quadrature(env, st.check), st.base).image;
+  rows.row("reference-check", "reference", st.reference.directions, 0, compare(reference, fine, st.exposure),
+           reference_seconds);
+  std::fprintf(stderr, "sbn-render-study: %s / %s: reference %.1f s, check %.1f s\n", rows.scene.c_str(),
+               rows.env.c_str(), reference_seconds, seconds_since(t0));
+  for (const auto& [v, n] : st.variants) {
+    RenderOptions o = st.base;
+    o.sample_count = v->progressive ? n : 0;
+    if (v->progressive) o.first_sample = st.frame * n;
+    measure(renderer, rows, "stored", *v, o, 0, reference, st.exposure);
+    o.rotate = true;
+    for (uint32_t r = 1; r <= st.rotations; ++r) {
+      o.seed = r;
+      o.global_rotation = true;
+      measure(renderer, rows, "global", *v, o, r, reference, st.exposure);
+      o.global_rotation = false;
+      measure(renderer, rows, "pixel", *v, o, r, reference, st.exposure);
+    }
+  }
+  std::fprintf(stderr, "sbn-render-study: %s / %s done\n", rows.scene.c_str(), rows.env.c_str());
+}
+
 int study(int argc, char** argv) {
   using namespace sbn;
   using namespace sbn::render;
@@ -62,75 +131,28 @@ int study(int argc, char** argv) {
     if (!args.has(required)) throw UsageError(std::string("--") + required + " is required (see --help)");
   const std::vector<std::string> sets = split_list(args.get("sets", default_sets()));
   const std::vector<uint32_t> sizes = args.integer_list("sizes", "16,32,64,128,256", 1, 1u << 20);
-  // (variant, directions): a progressive set's one table serves every size as a prefix.
-  std::vector<std::pair<const TableVariant*, uint32_t>> variants;
+  StudySettings st;
   for (const std::string& set : sets)
-    for (uint32_t n : sizes) variants.push_back({&find_variant(set, n), n});  // unknown ones fail before rendering
-  const uint32_t rotations = uint32_t(args.integer("rotations", 16, 1, 100000));
-  RenderOptions base;
-  base.width = uint32_t(args.integer("width", 64, 16, 4096));
-  base.height = uint32_t(args.integer("height", 64, 16, 4096));
-  QuadratureParams qp, check;
-  qp.directions = uint32_t(args.integer("reference-directions", 16384, 1, 1u << 22));
-  check.directions = 4 * qp.directions;
-  check.subsamples = 4;
-  const float exposure = float(args.number("exposure", 1.0, 0.0, 1e6));
-  const uint32_t frame = uint32_t(args.integer("frame", 0, 0, 1u << 20));
-  for (const auto& [v, n] : variants)
-    if (v->progressive && (uint64_t(frame) + 1) * n > v->n)
-      throw UsageError("--frame " + std::to_string(frame) + ": " + v->name + " holds " + std::to_string(v->n / n) +
+    for (uint32_t n : sizes) st.variants.push_back({&find_variant(set, n), n});  // unknown ones fail before rendering
+  st.rotations = uint32_t(args.integer("rotations", 16, 1, 100000));
+  st.base.width = uint32_t(args.integer("width", 64, 16, 4096));
+  st.base.height = uint32_t(args.integer("height", 64, 16, 4096));
+  st.reference.directions = uint32_t(args.integer("reference-directions", 16384, 1, 1u << 22));
+  st.check.directions = 4 * st.reference.directions;
+  st.check.subsamples = 4;
+  st.exposure = float(args.number("exposure", 1.0, 0.0, 1e6));
+  st.frame = uint32_t(args.integer("frame", 0, 0, 1u << 20));
+  for (const auto& [v, n] : st.variants)
+    if (v->progressive && (uint64_t(st.frame) + 1) * n > v->n)
+      throw UsageError("--frame " + std::to_string(st.frame) + ": " + v->name + " holds " + std::to_string(v->n / n) +
                        " frames of " + std::to_string(n));
   bench::StudyInputs in = bench::load_study_inputs(args);
-  const std::string& scene_name = in.scene_name;
-  auto& envs = in.envs;
   std::ofstream out = bench::open_rows(args.get("out", ""), "scene,env,regime,set,n,rotation,ssim,rmse,seconds");
   DeviceSession session = open_device(args);
-  Renderer renderer(*session.device, in.scene, envs.front().second);
-  std::string env_name;
-
-  auto row = [&](const char* regime, const std::string& set, uint32_t n, uint32_t rotation, const Comparison& c,
-                 double seconds) {
-    char line[256];
-    std::snprintf(line, sizeof line, "%s,%s,%s,%s,%u,%u,%.6f,%.6g,%.4f\n", scene_name.c_str(), env_name.c_str(), regime,
-                  set.c_str(), n, rotation, c.ssim, c.rmse, seconds);
-    out << line;
-    out.flush();
-  };
-
-  // One image against the reference: its row, with the time it took to render.
-  auto measure = [&](const char* regime, const TableVariant& v, const RenderOptions& o, uint32_t rotation,
-                     const Image& reference) {
-    auto t0 = std::chrono::steady_clock::now();
-    Image image = renderer.render(v, o).image;
-    const double seconds = seconds_since(t0);
-    row(regime, v.set, o.sample_count ? o.sample_count : v.n, rotation, compare(image, reference, exposure), seconds);
-  };
-  for (const auto& [name, env] : envs) {
-    env_name = name;
-    renderer.set_environment(env);
-    auto t0 = std::chrono::steady_clock::now();
-    Image reference = renderer.render(environment_quadrature(env, qp), base).image;
-    const double reference_seconds = seconds_since(t0);
-    t0 = std::chrono::steady_clock::now();
-    Image fine = renderer.render(environment_quadrature(env, check), base).image;
-    row("reference-check", "reference", qp.directions, 0, compare(reference, fine, exposure), reference_seconds);
-    std::fprintf(stderr, "sbn-render-study: %s / %s: reference %.1f s, check %.1f s\n", scene_name.c_str(),
-                 env_name.c_str(), reference_seconds, seconds_since(t0));
-    for (const auto& [v, n] : variants) {
-      RenderOptions o = base;
-      o.sample_count = v->progressive ? n : 0;
-      if (v->progressive) o.first_sample = frame * n;
-      measure("stored", *v, o, 0, reference);
-      o.rotate = true;
-      for (uint32_t r = 1; r <= rotations; ++r) {
-        o.seed = r;
-        o.global_rotation = true;
-        measure("global", *v, o, r, reference);
-        o.global_rotation = false;
-        measure("pixel", *v, o, r, reference);
-      }
-    }
-    std::fprintf(stderr, "sbn-render-study: %s / %s done\n", scene_name.c_str(), env_name.c_str());
+  Renderer renderer(*session.device, in.scene, in.envs.front().second);
+  for (const auto& [name, env] : in.envs) {
+    Rows rows{out, in.scene_name, name};
+    study_environment(renderer, rows, env, st);
   }
   return 0;
 }

@@ -260,6 +260,212 @@ std::string fmt(const char* f, double v) {
 
 std::string gpairs(uint32_t n, double ms) { return fmt("%.3g", double(n) * n / (ms * 1e-3) / 1e9); }
 
+// The markdown report, printed as it grows and kept for --out.
+struct Report {
+  std::string md;
+  void emit(const std::string& s) {
+    std::fputs(s.c_str(), stdout);
+    std::fflush(stdout);
+    md += s;
+  }
+};
+
+const char* vulkan_name(const Device& device) { return device.is_lavapipe() ? "lavapipe" : "Vulkan"; }
+
+void emit_header(Report& rep, const Device& device, const std::string& command, int reps) {
+  char date[64];
+  std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+  const char* lp_threads = std::getenv("LP_NUM_THREADS");
+  const char* lp_width = std::getenv("LP_NATIVE_VECTOR_WIDTH");
+  rep.emit("# sbn-speed\n\n");
+  rep.emit("- command: `" + command + "`\n");
+  rep.emit(std::string("- date: ") + date + "\n");
+  rep.emit("- Vulkan device: " + device.name() + (lp_threads ? std::string(", LP_NUM_THREADS=") + lp_threads : "") +
+           (lp_width ? std::string(", LP_NATIVE_VECTOR_WIDTH=") + lp_width : "") + "\n");
+  rep.emit("- CPU: " + cpu_model() + ", " + std::to_string(omp_get_num_procs()) + " logical cores; native: " +
+           std::to_string(omp_get_max_threads()) + " OpenMP threads, " + kNativeMarchNative.flags + "\n");
+  {
+    GpuSimulation probe(device, params_for(Law::InverseSquare), random_points(4096, 1));
+    rep.emit("- all-pairs shader: " + std::to_string(probe.targets_per_invocation()) + " targets per invocation, " +
+             std::to_string(probe.accel_local_size()) + " invocations per workgroup at N = 4096\n");
+  }
+  rep.emit("- load average at the start (1/5/15 min): " + load_average() + "\n");
+  rep.emit("- one iteration = move + all-pairs acceleration + velocity update; " + std::string(vulkan_name(device)) +
+           " time from timestamp queries, native from the wall clock; median of " + std::to_string(reps) +
+           " repetitions, the two sides alternating, each repetition repeated (up to " + std::to_string(g_max_retries) +
+           " times) while another process used the CPU; pairs/s counts N^2 pair evaluations\n\n");
+}
+
+struct KernelAgreement {
+  bool bits = true;  // native and device agree to the bit on every device start
+  bool raw = true;   // kernel and scalar transcription agree on the raw starts
+};
+
+KernelAgreement emit_agreement(Report& rep, const Device& device, const NativeKernel& k) {
+  KernelAgreement a;
+  rep.emit(std::string("## Same arithmetic, bit for bit: ") + k.name + " against " + vulkan_name(device) + "\n\n");
+  rep.emit(
+      "Initial accelerations, then positions and accelerations after the iterations; each start goes "
+      "through GpuSimulation (prepare_start) and the native loop gets the device's float32 positions. "
+      "Branch counts: pairs i != j with |c|^2 = 0 / 0 < |c|^2 <= MIN_S2 / the antipode rounding acting; "
+      "targets with a zero sum / |a| at the cap; first moves clamped to D / of length 0; first "
+      "velocities clamped to D/dt.\n\n");
+  rep.emit(
+      "| start | law | N | it | pairs 0 | pairs tiny | pairs rounded | sum 0 | capped | move clamped | move 0 "
+      "| velocity clamped | floats | differing (max ulps) | scalar ref: floats | differing |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const AgreementRow& r : check_agreement(device, k)) {
+    a.bits = a.bits && r.native.differing == 0 && r.scalar.differing == 0;
+    const BranchCensus& b = r.census;
+    char line[512];
+    std::snprintf(
+        line, sizeof line,
+        "| %s | %s | %u | %u | %llu | %llu | %llu | %u | %u | %u | %u | %u | %llu | %llu (%u) | %llu | %llu |\n",
+        r.name.c_str(), std::string(law_name(Law(r.law))).c_str(), r.n, r.iterations, (unsigned long long)b.zero_pairs,
+        (unsigned long long)b.tiny_pairs, (unsigned long long)b.rounded_pairs, b.zero_totals, b.capped, b.moves_clamped,
+        b.moves_zero, b.velocities_clamped, (unsigned long long)r.native.floats, (unsigned long long)r.native.differing,
+        r.native.max_ulps, (unsigned long long)r.scalar.floats, (unsigned long long)r.scalar.differing);
+    rep.emit(line);
+  }
+  rep.emit(
+      "\nStarts the device path never gets (prepare_start would jitter them): duplicates, pairs "
+      "1e-7..5e-7 rad apart; the kernel's initial accelerations against the scalar transcription.\n\n"
+      "| start | law | N | floats | differing (max ulps) |\n|---|---|---|---|---|\n");
+  for (const ScalarRow& r : check_raw_starts(k)) {
+    a.raw = a.raw && r.scalar.differing == 0;  // CPU against CPU: required everywhere
+    char line[256];
+    std::snprintf(line, sizeof line, "| %s | %s | %u | %llu | %llu (%u) |\n", r.name.c_str(),
+                  std::string(law_name(Law(r.law))).c_str(), r.n, (unsigned long long)r.scalar.floats,
+                  (unsigned long long)r.scalar.differing, r.scalar.max_ulps);
+    rep.emit(line);
+  }
+  rep.emit("\n");
+  return a;
+}
+
+// Same arithmetic? Bit for bit against the device, then against the twin at N = 1024.
+// Returns whether the checks this device requires passed.
+bool emit_checks(Report& rep, const Device& device, bool variants) {
+  const char* vname = vulkan_name(device);
+  std::vector<const NativeKernel*> checked = {&kNativeMarchNative};
+  if (variants) checked.insert(checked.end(), {&kNativeWidth512, &kNativeAvx2});
+  // Bit identity is required where the driver's arithmetic is known (lavapipe: IEEE sqrt and
+  // division, no fusing). Another device's compiler may fuse or approximate, so there the
+  // tables only report the differences and the twin check below decides.
+  const bool need_bits = device.is_lavapipe();
+  bool bits = true, raw = true;
+  for (const NativeKernel* k : checked) {
+    KernelAgreement a = emit_agreement(rep, device, *k);
+    bits = bits && a.bits;
+    raw = raw && a.raw;
+  }
+  rep.emit(bits ? std::string("native agrees with ") + vname + " to the bit in every case above.\n\n"
+                : std::string(need_bits ? "MISMATCH: " : "") + "native differs from " + vname + " (see 'differing')" +
+                      (need_bits ? "" : "; not required on this device") + ".\n\n");
+  if (!raw) rep.emit("MISMATCH: the native kernel differs from the scalar transcription on the raw starts.\n\n");
+  bool agree = raw && (bits || !need_bits);
+
+  rep.emit("## Against the double twin (N = 1024, initial accelerations, max |a - a_ref| / max |a_ref|)\n\n");
+  rep.emit(std::string("| law | native vs twin | ") + vname + " vs twin | native vs " + vname +
+           " |\n|---|---|---|---|\n");
+  for (Law law : timed_laws()) {
+    TwinCheck c = twin_check(device, 1024, law);
+    agree = agree && c.native_vs_twin < 1e-5;
+    rep.emit("| " + std::string(law_name(law)) + " | " + fmt("%.2g", c.native_vs_twin) + " | " +
+             fmt("%.2g", c.vulkan_vs_twin) + " | " + fmt("%.2g", c.native_vs_vulkan) + " |\n");
+  }
+  rep.emit("\n");
+  return agree;
+}
+
+struct Timing {
+  int reps;
+  double target_s;
+  bool variants;
+};
+
+// The main table: every size of --sizes and every timed law.
+std::vector<Row> emit_time_table(Report& rep, const Device& device, const std::vector<uint32_t>& sizes,
+                                 const Timing& t) {
+  const char* vname = vulkan_name(device);
+  std::vector<Row> rows;
+  rep.emit("## Time per iteration\n\n");
+  std::string head = std::string("| N | law | ") + vname + " ms | native ms | " + vname +
+                     " G pairs/s | native G pairs/s | " + vname + "/native | same, fastest reps | " + vname +
+                     " wall ms |";
+  std::string rule = "|---|---|---|---|---|---|---|---|---|";
+  if (t.variants) {
+    head += " native 512-bit ms | native AVX2 ms | " + std::string(vname) + "/AVX2 |";
+    rule += "---|---|---|";
+  }
+  rep.emit(head + "\n" + rule + "\n");
+  for (uint32_t n : sizes)
+    for (Law law : timed_laws()) {
+      Row r = measure(device, n, law, t.reps, t.target_s, t.variants, true);
+      double g = r.gpu.median(), c = r.native.median();
+      std::string line = "| " + std::to_string(n) + " | " + std::string(law_name(law)) + " | " + fmt("%.3f", g) +
+                         " | " + fmt("%.3f", c) + " | " + gpairs(n, g) + " | " + gpairs(n, c) + " | " +
+                         fmt("%.2f", g / c) + " | " + fmt("%.2f", r.gpu.min() / r.native.min()) + " | " +
+                         fmt("%.3f", r.gpu_wall.median()) + " |";
+      if (t.variants)
+        line += std::string(" ") + fmt("%.3f", r.variants[0].median()) + " | " + fmt("%.3f", r.variants[1].median()) +
+                " | " + fmt("%.2f", g / r.variants[1].median()) + " |";
+      rep.emit(line + "\n");
+      rows.push_back(std::move(r));
+    }
+  rep.emit("\n(" + std::string(vname) + " iterations per repetition: ");
+  for (size_t i = 0; i < rows.size(); ++i)
+    rep.emit((i ? ", " : "") + std::to_string(rows[i].n) + "/" + std::string(law_name(rows[i].law)) + " " +
+             std::to_string(rows[i].gpu_iters));
+  rep.emit("; native: ");
+  for (size_t i = 0; i < rows.size(); ++i) rep.emit((i ? ", " : "") + std::to_string(rows[i].native_iters));
+  rep.emit(")\n\n");
+  return rows;
+}
+
+// "fitted exponent ...": all sizes, and from N = 2048 on where that leaves out some.
+void emit_exponents(Report& rep, const char* vname, const std::vector<std::pair<double, double>>& g,
+                    const std::vector<std::pair<double, double>>& c) {
+  rep.emit("\nfitted exponent of N (least squares on log t = a + b log N), all sizes: " + std::string(vname) + " " +
+           fmt("%.2f", fit_exponent(g)) + ", native " + fmt("%.2f", fit_exponent(c)));
+  std::vector<std::pair<double, double>> g2, c2;
+  for (size_t i = 0; i < g.size(); ++i)
+    if (g[i].first >= 2048) {
+      g2.push_back(g[i]);
+      c2.push_back(c[i]);
+    }
+  if (g2.size() >= 2 && g2.size() < g.size())
+    rep.emit("; N >= 2048: " + std::string(vname) + " " + fmt("%.2f", fit_exponent(g2)) + ", native " +
+             fmt("%.2f", fit_exponent(c2)));
+  rep.emit("\n");
+}
+
+// Cost curve, default law; rows measured for the main table are reused.
+void emit_cost_curve(Report& rep, const Device& device, const std::vector<uint32_t>& curve,
+                     const std::vector<Row>& rows, const Timing& t) {
+  const char* vname = vulkan_name(device);
+  rep.emit("## Cost curve (inverse-square)\n\n| N | " + std::string(vname) + " ms | native ms | " + vname +
+           "/native |\n|---|---|---|---|\n");
+  std::vector<std::pair<double, double>> g, c;
+  for (uint32_t n : curve) {
+    const Row* found = nullptr;
+    for (const Row& r : rows)
+      if (r.n == n && r.law == Law::InverseSquare) found = &r;
+    Row fresh;
+    if (!found) {
+      fresh = measure(device, n, Law::InverseSquare, t.reps, t.target_s, false, true);
+      found = &fresh;
+    }
+    double gm = found->gpu.median(), cm = found->native.median();
+    g.push_back({double(n), gm});
+    c.push_back({double(n), cm});
+    rep.emit("| " + std::to_string(n) + " | " + fmt("%.3f", gm) + " | " + fmt("%.3f", cm) + " | " +
+             fmt("%.2f", gm / cm) + " |\n");
+  }
+  if (g.size() >= 2) emit_exponents(rep, vname, g, c);
+}
+
 int speed(int argc, char** argv) {
   std::set<std::string> options = {"sizes", "curve", "reps", "target-ms", "retries", "out"};
   std::set<std::string> flags = {"help", "native-variants", "verbose"};
@@ -268,187 +474,25 @@ int speed(int argc, char** argv) {
   if (answered_help_or_devices(args, kHelp.c_str())) return 0;
   std::vector<uint32_t> sizes = parse_sizes(args, "sizes", "1024,4096,16384");
   std::vector<uint32_t> curve = parse_sizes(args, "curve", "256,512,1024,2048,4096,8192,16384");
-  int reps = int(args.integer("reps", 5, 1, 1000));
-  double target_s = args.number("target-ms", 200, 1, 1e6) * 1e-3;
-  bool variants = args.has("native-variants");
+  Timing timing{int(args.integer("reps", 5, 1, 1000)), args.number("target-ms", 200, 1, 1e6) * 1e-3,
+                args.has("native-variants")};
   g_max_retries = int(args.integer("retries", 4, 0, 1000));
   g_verbose = args.has("verbose");
   std::string out = args.get("out", "");
 
   DeviceSession session = open_device(args);
   const Device& device = *session.device;
-
   std::string command = "sbn-speed";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
-  char date[64];
-  std::time_t now = std::time(nullptr);
-  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  const char* lp_threads = std::getenv("LP_NUM_THREADS");
-  const char* lp_width = std::getenv("LP_NATIVE_VECTOR_WIDTH");
-  const char* vname = device.is_lavapipe() ? "lavapipe" : "Vulkan";
-
-  std::string md;
-  auto emit = [&](const std::string& s) {
-    std::fputs(s.c_str(), stdout);
-    std::fflush(stdout);
-    md += s;
-  };
-  emit("# sbn-speed\n\n");
-  emit("- command: `" + command + "`\n");
-  emit(std::string("- date: ") + date + "\n");
-  emit("- Vulkan device: " + device.name() + (lp_threads ? std::string(", LP_NUM_THREADS=") + lp_threads : "") +
-       (lp_width ? std::string(", LP_NATIVE_VECTOR_WIDTH=") + lp_width : "") + "\n");
-  emit("- CPU: " + cpu_model() + ", " + std::to_string(omp_get_num_procs()) + " logical cores; native: " +
-       std::to_string(omp_get_max_threads()) + " OpenMP threads, " + kNativeMarchNative.flags + "\n");
-  {
-    GpuSimulation probe(device, params_for(Law::InverseSquare), random_points(4096, 1));
-    emit("- all-pairs shader: " + std::to_string(probe.targets_per_invocation()) + " targets per invocation, " +
-         std::to_string(probe.accel_local_size()) + " invocations per workgroup at N = 4096\n");
-  }
-  emit("- load average at the start (1/5/15 min): " + load_average() + "\n");
-  emit("- one iteration = move + all-pairs acceleration + velocity update; " + std::string(vname) +
-       " time from timestamp queries, native from the wall clock; median of " + std::to_string(reps) +
-       " repetitions, the two sides alternating, each repetition repeated (up to " + std::to_string(g_max_retries) +
-       " times) while another process used the CPU; pairs/s counts N^2 pair evaluations\n\n");
-
-  // Same arithmetic? Bit for bit against the device, then against the twin at N = 1024.
-  std::vector<const NativeKernel*> checked = {&kNativeMarchNative};
-  if (variants) checked.insert(checked.end(), {&kNativeWidth512, &kNativeAvx2});
-  bool agree = true;
-  // Bit identity is required where the driver's arithmetic is known (lavapipe: IEEE sqrt and
-  // division, no fusing). Another device's compiler may fuse or approximate, so there the
-  // tables only report the differences and the twin check below decides.
-  const bool need_bits = device.is_lavapipe();
-  bool bits = true, raw = true;
-  for (const NativeKernel* k : checked) {
-    emit(std::string("## Same arithmetic, bit for bit: ") + k->name + " against " + vname + "\n\n");
-    emit(
-        "Initial accelerations, then positions and accelerations after the iterations; each start goes "
-        "through GpuSimulation (prepare_start) and the native loop gets the device's float32 positions. "
-        "Branch counts: pairs i != j with |c|^2 = 0 / 0 < |c|^2 <= MIN_S2 / the antipode rounding acting; "
-        "targets with a zero sum / |a| at the cap; first moves clamped to D / of length 0; first "
-        "velocities clamped to D/dt.\n\n");
-    emit(
-        "| start | law | N | it | pairs 0 | pairs tiny | pairs rounded | sum 0 | capped | move clamped | move 0 "
-        "| velocity clamped | floats | differing (max ulps) | scalar ref: floats | differing |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    for (const AgreementRow& r : check_agreement(device, *k)) {
-      bits = bits && r.native.differing == 0 && r.scalar.differing == 0;
-      const BranchCensus& b = r.census;
-      char line[512];
-      std::snprintf(
-          line, sizeof line,
-          "| %s | %s | %u | %u | %llu | %llu | %llu | %u | %u | %u | %u | %u | %llu | %llu (%u) | %llu | %llu |\n",
-          r.name.c_str(), std::string(law_name(Law(r.law))).c_str(), r.n, r.iterations,
-          (unsigned long long)b.zero_pairs, (unsigned long long)b.tiny_pairs, (unsigned long long)b.rounded_pairs,
-          b.zero_totals, b.capped, b.moves_clamped, b.moves_zero, b.velocities_clamped,
-          (unsigned long long)r.native.floats, (unsigned long long)r.native.differing, r.native.max_ulps,
-          (unsigned long long)r.scalar.floats, (unsigned long long)r.scalar.differing);
-      emit(line);
-    }
-    emit(
-        "\nStarts the device path never gets (prepare_start would jitter them): duplicates, pairs "
-        "1e-7..5e-7 rad apart; the kernel's initial accelerations against the scalar transcription.\n\n"
-        "| start | law | N | floats | differing (max ulps) |\n|---|---|---|---|---|\n");
-    for (const ScalarRow& r : check_raw_starts(*k)) {
-      raw = raw && r.scalar.differing == 0;  // CPU against CPU: required everywhere
-      char line[256];
-      std::snprintf(line, sizeof line, "| %s | %s | %u | %llu | %llu (%u) |\n", r.name.c_str(),
-                    std::string(law_name(Law(r.law))).c_str(), r.n, (unsigned long long)r.scalar.floats,
-                    (unsigned long long)r.scalar.differing, r.scalar.max_ulps);
-      emit(line);
-    }
-    emit("\n");
-  }
-  emit(bits ? std::string("native agrees with ") + vname + " to the bit in every case above.\n\n"
-            : std::string(need_bits ? "MISMATCH: " : "") + "native differs from " + vname + " (see 'differing')" +
-                  (need_bits ? "" : "; not required on this device") + ".\n\n");
-  if (!raw) emit("MISMATCH: the native kernel differs from the scalar transcription on the raw starts.\n\n");
-  agree = raw && (bits || !need_bits);
-
-  emit("## Against the double twin (N = 1024, initial accelerations, max |a - a_ref| / max |a_ref|)\n\n");
-  emit(std::string("| law | native vs twin | ") + vname + " vs twin | native vs " + vname + " |\n|---|---|---|---|\n");
-  for (Law law : timed_laws()) {
-    TwinCheck c = twin_check(device, 1024, law);
-    agree = agree && c.native_vs_twin < 1e-5;
-    emit("| " + std::string(law_name(law)) + " | " + fmt("%.2g", c.native_vs_twin) + " | " +
-         fmt("%.2g", c.vulkan_vs_twin) + " | " + fmt("%.2g", c.native_vs_vulkan) + " |\n");
-  }
-  emit("\n");
-
-  // Main table.
-  std::vector<Row> rows;
-  emit("## Time per iteration\n\n");
-  std::string head = std::string("| N | law | ") + vname + " ms | native ms | " + vname +
-                     " G pairs/s | native G pairs/s | " + vname + "/native | same, fastest reps | " + vname +
-                     " wall ms |";
-  std::string rule = "|---|---|---|---|---|---|---|---|---|";
-  if (variants) {
-    head += " native 512-bit ms | native AVX2 ms | " + std::string(vname) + "/AVX2 |";
-    rule += "---|---|---|";
-  }
-  emit(head + "\n" + rule + "\n");
-  for (uint32_t n : sizes)
-    for (Law law : timed_laws()) {
-      Row r = measure(device, n, law, reps, target_s, variants, true);
-      double g = r.gpu.median(), c = r.native.median();
-      std::string line = "| " + std::to_string(n) + " | " + std::string(law_name(law)) + " | " + fmt("%.3f", g) +
-                         " | " + fmt("%.3f", c) + " | " + gpairs(n, g) + " | " + gpairs(n, c) + " | " +
-                         fmt("%.2f", g / c) + " | " + fmt("%.2f", r.gpu.min() / r.native.min()) + " | " +
-                         fmt("%.3f", r.gpu_wall.median()) + " |";
-      if (variants)
-        line += std::string(" ") + fmt("%.3f", r.variants[0].median()) + " | " + fmt("%.3f", r.variants[1].median()) +
-                " | " + fmt("%.2f", g / r.variants[1].median()) + " |";
-      emit(line + "\n");
-      rows.push_back(std::move(r));
-    }
-  emit("\n(" + std::string(vname) + " iterations per repetition: ");
-  for (size_t i = 0; i < rows.size(); ++i)
-    emit((i ? ", " : "") + std::to_string(rows[i].n) + "/" + std::string(law_name(rows[i].law)) + " " +
-         std::to_string(rows[i].gpu_iters));
-  emit("; native: ");
-  for (size_t i = 0; i < rows.size(); ++i) emit((i ? ", " : "") + std::to_string(rows[i].native_iters));
-  emit(")\n\n");
-
-  // Cost curve, default law; rows measured above are reused.
-  if (!curve.empty()) {
-    emit("## Cost curve (inverse-square)\n\n| N | " + std::string(vname) + " ms | native ms | " + vname +
-         "/native |\n|---|---|---|---|\n");
-    std::vector<std::pair<double, double>> g, c;
-    for (uint32_t n : curve) {
-      const Row* found = nullptr;
-      for (const Row& r : rows)
-        if (r.n == n && r.law == Law::InverseSquare) found = &r;
-      Row fresh;
-      if (!found) {
-        fresh = measure(device, n, Law::InverseSquare, reps, target_s, false, true);
-        found = &fresh;
-      }
-      double gm = found->gpu.median(), cm = found->native.median();
-      g.push_back({double(n), gm});
-      c.push_back({double(n), cm});
-      emit("| " + std::to_string(n) + " | " + fmt("%.3f", gm) + " | " + fmt("%.3f", cm) + " | " + fmt("%.2f", gm / cm) +
-           " |\n");
-    }
-    if (g.size() >= 2) {
-      emit("\nfitted exponent of N (least squares on log t = a + b log N), all sizes: " + std::string(vname) + " " +
-           fmt("%.2f", fit_exponent(g)) + ", native " + fmt("%.2f", fit_exponent(c)));
-      std::vector<std::pair<double, double>> g2, c2;
-      for (size_t i = 0; i < g.size(); ++i)
-        if (g[i].first >= 2048) {
-          g2.push_back(g[i]);
-          c2.push_back(c[i]);
-        }
-      if (g2.size() >= 2 && g2.size() < g.size())
-        emit("; N >= 2048: " + std::string(vname) + " " + fmt("%.2f", fit_exponent(g2)) + ", native " +
-             fmt("%.2f", fit_exponent(c2)));
-      emit("\n");
-    }
-  }
-  emit("\nload average at the end (1/5/15 min): " + load_average() + "; repetitions kept " +
-       std::to_string(g_quiet.measured) + ", repeated because another process used the CPU " +
-       std::to_string(g_quiet.retried) + ", kept although disturbed " + std::to_string(g_quiet.noisy) + "\n");
-  if (!out.empty()) write_file_atomically(out, md);
+  Report rep;
+  emit_header(rep, device, command, timing.reps);
+  const bool agree = emit_checks(rep, device, timing.variants);
+  std::vector<Row> rows = emit_time_table(rep, device, sizes, timing);
+  if (!curve.empty()) emit_cost_curve(rep, device, curve, rows, timing);
+  rep.emit("\nload average at the end (1/5/15 min): " + load_average() + "; repetitions kept " +
+           std::to_string(g_quiet.measured) + ", repeated because another process used the CPU " +
+           std::to_string(g_quiet.retried) + ", kept although disturbed " + std::to_string(g_quiet.noisy) + "\n");
+  if (!out.empty()) write_file_atomically(out, rep.md);
   return agree ? 0 : 1;
 }
 

@@ -37,6 +37,57 @@ const char* kHelp =
     "(one row set per file: say NAME=FILE1,NAME=FILE2 for repetitions); the repetition index is\n"
     "the file's position among those with its name.\n";
 
+struct Sequence {
+  std::string name;
+  uint32_t repetition;
+  std::vector<float> xyz;
+};
+
+// --sequence NAME=FILE,...: each file holds n points (the shader's table size); a name given
+// again is a further repetition of that sequence.
+std::vector<Sequence> read_sequences(const std::string& list, uint32_t n) {
+  std::vector<Sequence> sequences;
+  for (const std::string& item : sbn::split_list(list)) {
+    auto eq = item.find('=');
+    if (eq == std::string::npos || eq == 0) throw sbn::UsageError("--sequence: NAME=FILE, not '" + item + "'");
+    sbn::Points p = sbn::read_point_file(item.substr(eq + 1));
+    if (p.size() != n)
+      throw sbn::UsageError(item.substr(eq + 1) + ": " + std::to_string(p.size()) + " points, the shader takes " +
+                            std::to_string(n));
+    Sequence s{item.substr(0, eq), 1, {}};
+    for (const auto& q : sequences)
+      if (q.name == s.name) ++s.repetition;
+    for (const auto& x : p) s.xyz.insert(s.xyz.end(), {float(x.x), float(x.y), float(x.z)});
+    sequences.push_back(std::move(s));
+  }
+  return sequences;
+}
+
+// Frames 1..frames of k points each, accumulated; one row per frame.
+void accumulate_frames(sbn::render::Renderer& renderer, const sbn::render::TableVariant& v,
+                       const sbn::render::RenderOptions& base, const sbn::render::Image& reference, uint32_t k,
+                       uint32_t frames, const std::string& prefix, std::ofstream& out) {
+  using namespace sbn::render;
+  Image mean = reference;
+  std::fill(mean.data.begin(), mean.data.end(), 0.0f);
+  std::vector<double> sum(mean.data.size(), 0.0);
+  for (uint32_t t = 0; t < frames; ++t) {
+    RenderOptions o = base;
+    o.sample_count = k;
+    o.first_sample = t * k;
+    Image frame = renderer.render(v, o).image;
+    for (size_t i = 0; i < sum.size(); ++i) {
+      sum[i] += frame.data[i];
+      mean.data[i] = float(sum[i] / double(t + 1));
+    }
+    char line[256];
+    std::snprintf(line, sizeof line, "%s,%u,%u,%.6g,%.6g\n", prefix.c_str(), k, t + 1, rmse(frame, reference),
+                  rmse(mean, reference));
+    out << line;
+  }
+  out.flush();
+}
+
 int study(int argc, char** argv) {
   using namespace sbn;
   using namespace sbn::render;
@@ -57,25 +108,7 @@ int study(int argc, char** argv) {
   for (const TableVariant& v : table_variants())
     if (v.progressive && v.in_buffer) shader = &v;
   if (!shader) throw UsageError("this build has no progressive table on the storage-buffer path");
-  struct Sequence {
-    std::string name;
-    uint32_t repetition;
-    std::vector<float> xyz;
-  };
-  std::vector<Sequence> sequences;
-  for (const std::string& item : split_list(args.get("sequence", ""))) {
-    auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0) throw UsageError("--sequence: NAME=FILE, not '" + item + "'");
-    Points p = read_point_file(item.substr(eq + 1));
-    if (p.size() != shader->n)
-      throw UsageError(item.substr(eq + 1) + ": " + std::to_string(p.size()) + " points, the shader takes " +
-                       std::to_string(shader->n));
-    Sequence s{item.substr(0, eq), 1, {}};
-    for (const auto& q : sequences)
-      if (q.name == s.name) ++s.repetition;
-    for (const auto& x : p) s.xyz.insert(s.xyz.end(), {float(x.x), float(x.y), float(x.z)});
-    sequences.push_back(std::move(s));
-  }
+  const std::vector<Sequence> sequences = read_sequences(args.get("sequence", ""), shader->n);
   for (uint32_t k : sizes)
     if (uint64_t(k) * frames > shader->n)
       throw UsageError(std::to_string(frames) + " frames of " + std::to_string(k) + " need more than " +
@@ -97,26 +130,8 @@ int study(int argc, char** argv) {
     for (const Sequence& s : sequences) {
       TableVariant v = *shader;
       v.xyz = s.xyz.data();
-      for (uint32_t k : sizes) {
-        Image mean = reference;
-        std::fill(mean.data.begin(), mean.data.end(), 0.0f);
-        std::vector<double> sum(mean.data.size(), 0.0);
-        for (uint32_t t = 0; t < frames; ++t) {
-          RenderOptions o = base;
-          o.sample_count = k;
-          o.first_sample = t * k;
-          Image frame = renderer.render(v, o).image;
-          for (size_t i = 0; i < sum.size(); ++i) {
-            sum[i] += frame.data[i];
-            mean.data[i] = float(sum[i] / double(t + 1));
-          }
-          char line[256];
-          std::snprintf(line, sizeof line, "%s,%s,%s,%u,%u,%u,%.6g,%.6g\n", in.scene_name.c_str(), env_name.c_str(),
-                        s.name.c_str(), s.repetition, k, t + 1, rmse(frame, reference), rmse(mean, reference));
-          out << line;
-        }
-        out.flush();
-      }
+      const std::string prefix = in.scene_name + "," + env_name + "," + s.name + "," + std::to_string(s.repetition);
+      for (uint32_t k : sizes) accumulate_frames(renderer, v, base, reference, k, frames, prefix, out);
     }
     std::fprintf(stderr, "sbn-temporal-study: %s / %s: %.1f s\n", in.scene_name.c_str(), env_name.c_str(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
