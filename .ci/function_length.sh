@@ -21,8 +21,16 @@ else
 fi
 mapfile -t files < <(git ls-files 'src/*.cpp' 'src/*.h' 'src/*.c' 'baker/*.cpp' 'baker/*.h')
 # -w: warnings only, one line per function over a threshold; -C 1000: complexity not judged.
-# lizard exits non-zero when it warns, so its status is not the verdict.
-report=$("$lizard" -L "$MAX_LINES" -C 1000 -w "${files[@]}" || true)
+# lizard exits non-zero when it warns, so its status is not the verdict; anything on its
+# stderr (a crash, a file it cannot read) is.
+errors=$(mktemp)
+trap 'rm -f "$errors"' EXIT
+report=$("$lizard" -L "$MAX_LINES" -C 1000 -w "${files[@]}" 2>"$errors" || true)
+if [ -s "$errors" ]; then
+  cat "$errors" >&2
+  echo "function_length: lizard failed" >&2
+  exit 1
+fi
 failed=0
 while IFS= read -r line; do
   [ -z "$line" ] && continue
