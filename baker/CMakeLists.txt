@@ -1,7 +1,11 @@
 find_package(nlohmann_json REQUIRED)
-add_library(sbn_baker STATIC size_spec.cpp tuner.cpp progressive_bake.cpp large_structure.cpp)
+# qhull: the Delaunay triangulation of the refined starts above 4096 (baker only; the
+# library package does not need it).
+find_package(Qhull REQUIRED)
+add_library(sbn_baker STATIC size_spec.cpp tuner.cpp progressive_bake.cpp large_structure.cpp sphere_delaunay.cpp
+                             refined_start.cpp large_figures.cpp)
 target_include_directories(sbn_baker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sbn_baker PUBLIC sbn_simulation sbn_descent sbn_metrics sbn_quality nlohmann_json::nlohmann_json)
+target_link_libraries(sbn_baker PUBLIC sbn_simulation sbn_descent sbn_metrics sbn_quality nlohmann_json::nlohmann_json Qhull::qhull_r)
 
 add_executable(sbn-bake sbn_bake.cpp)
 target_link_libraries(sbn-bake PRIVATE sbn_baker sbn_table_manifest sbn_cli)

@@ -71,14 +71,49 @@ double antipodal_fraction_local(const Points& points) {
   return double(paired) / double(n);
 }
 
+OrderMixing order_mixing(const Points& points) {
+  const size_t n = points.size();
+  if (n < 4) throw std::invalid_argument("order_mixing: needs at least 4 points");
+  const double spacing = std::sqrt(4 * std::numbers::pi / double(n));
+  PointGrid grid(points, 2 * spacing);
+  std::vector<uint32_t> nearest(n);
+  for (size_t i = 0; i < n; ++i) {
+    double best = INFINITY;
+    for (double radius = 2 * spacing; !std::isfinite(best); radius *= 2)
+      grid.for_each_within(points[i], radius, [&](uint32_t j) {
+        glm::dvec3 d = points[i] - points[j];
+        double d2 = glm::dot(d, d);
+        if (j != i && (d2 < best || (d2 == best && j < nearest[i]))) best = d2, nearest[i] = j;
+      });
+  }
+  // part(i) names the index class; count the points whose nearest neighbour is in another.
+  auto split = [&](auto part, double& ratio) {
+    double crossed = 0, expected = 0, variance = 0;
+    size_t own[2] = {0, 0};
+    for (size_t i = 0; i < n; ++i) ++own[part(i)];
+    for (size_t i = 0; i < n; ++i) {
+      const double p = double(n - own[part(i)]) / double(n - 1);
+      crossed += part(i) != part(nearest[i]);
+      expected += p, variance += p * (1 - p);
+    }
+    ratio = crossed / expected;
+    return std::abs(crossed - expected) / std::sqrt(variance);
+  };
+  OrderMixing m;
+  double zh = split([&](size_t i) { return int(i >= n / 2); }, m.halves);
+  double zp = split([](size_t i) { return int(i & 1); }, m.parity);
+  m.z = std::max(zh, zp);
+  return m;
+}
+
 StructureReport measure_structure_large(const Points& points, const Points& start) {
   StructureReport r;
   r.roughness = -1;
   r.roughness_judged = false;
   r.antipodal = antipodal_fraction_local(points);
   r.memory = neighbour_memory_local(points, start);
-  r.structured = r.memory > kMaxNeighbourMemory;
-  r.verdict = r.structured ? "structured: keeps its start's neighbours" : "structure-free";
+  r.structured = order_mixing(points).z > kMaxOrderZ;
+  r.verdict = r.structured ? "structured: the stored order follows position" : "structure-free";
   return r;
 }
 

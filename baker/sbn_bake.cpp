@@ -1,4 +1,5 @@
 // sbn-bake: bakes one tuned spherical blue noise set per size into tables a renderer embeds.
+#include <algorithm>
 #include <cctype>
 #include <chrono>
 #include <cmath>
@@ -10,10 +11,12 @@
 
 #include "cli/args.h"
 #include "cli/device_options.h"
+#include "large_figures.h"
 #include "large_structure.h"
 #include "metrics/energy.h"
 #include "metrics/structure.h"
 #include "progressive_bake.h"
+#include "refined_start.h"
 #include "sets/basic_sets.h"
 #include "size_spec.h"
 #include "tables/manifest.h"
@@ -52,8 +55,9 @@ const char* kHelp =
     "if its size is in SPEC (else the bake stops: nothing is dropped).\n"
     "\n"
     "  --sizes SPEC         N, A..B (doubling: 32..4096), A..B:S (step S), comma lists;\n"
-    "                       each size 2..65536; above 4096 no dynamics: the descent runs\n"
-    "                       from the random start on a near-linear pair sum (docs/scaling.md)\n"
+    "                       each size 2..65536; above 4096 no dynamics: the table of N/4\n"
+    "                       (baked first if DIR lacks it) is refined to N points and descended\n"
+    "                       on a near-linear pair sum, its order a seeded shuffle (docs/scaling.md)\n"
     "  --out DIR            output directory (default tables)\n"
     "  --law L              inverse-square (default), cosine, cosine-all, chord (eq. 4's gradient)\n"
     "  --iterations K       dynamics iteration limit per candidate (default 2000)\n"
@@ -76,12 +80,16 @@ int bake(int argc, char** argv) {
   Args args(argc, argv, options, flags);
   if (answered_help_or_devices(args, kHelp)) return 0;
   if (!args.has("sizes")) throw UsageError("--sizes is required (e.g. --sizes 32..4096)");
+  const bool progressive = args.has("progressive");
   std::vector<uint32_t> sizes;
   try {
     sizes = parse_size_spec(args.get("sizes", ""));
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--sizes: ") + e.what());
   }
+  // Above fast_above a size starts from the table of a quarter its size: bake those first.
+  std::vector<uint32_t> parents_added;
+  if (!progressive) sizes = with_refinement_parents(sizes, TuneSettings{}.fast_above, parents_added);
   std::string out = args.get("out", "tables");
   // The name goes into every header's regenerating command: check it before any work.
   if (out.empty()) throw UsageError("--out: empty directory name");
@@ -99,7 +107,6 @@ int bake(int argc, char** argv) {
   settings.descent.max_iterations =
       uint32_t(args.integer("descent-iterations", settings.descent.max_iterations, 1, 1000000));
   bool force = args.has("force");
-  const bool progressive = args.has("progressive");
   if (progressive && (args.has("law") || args.has("iterations") || args.has("candidates")))
     throw UsageError("--progressive uses no dynamics: --law, --iterations and --candidates do not apply");
   ProgressiveOptions progressive_options = default_progressive_options();
@@ -119,6 +126,9 @@ int bake(int argc, char** argv) {
   std::string list;
   for (uint32_t n : sizes) list += (list.empty() ? "" : " ") + std::to_string(n);
   std::fprintf(stderr, "sbn-bake: sizes %s\n", list.c_str());
+  for (uint32_t p : parents_added)
+    std::fprintf(stderr, "sbn-bake: N=%u is added: the start of N=%u refines it (kept if current, even with --force)\n",
+                 p, 4 * p);
 
   DeviceSession session = open_device(args);
   const Device& device = *session.device;
@@ -175,7 +185,9 @@ int bake(int argc, char** argv) {
                            {"nodes", settings.fast_sum.nodes},
                            {"theta", settings.fast_sum.theta},
                            {"leaf_size", settings.fast_sum.leaf_size},
-                           {"rebuild_spacings", settings.fast_rebuild_spacings}};
+                           {"rebuild_spacings", settings.fast_rebuild_spacings},
+                           {"max_iterations", std::min(settings.descent.max_iterations, settings.fast_iterations)},
+                           {"start", "refined table of N/4, seeded shuffle"}};
     return j;
   };
   const PrefixWeights& pw = progressive_options.weights;
@@ -276,7 +288,8 @@ int bake(int argc, char** argv) {
   int failures = 0;
   for (size_t idx = 0; idx < sizes.size(); ++idx) {
     uint32_t n = sizes[idx];
-    if (!force && current[{n, progressive}]) {
+    const bool added = std::count(parents_added.begin(), parents_added.end(), n) > 0;
+    if ((!force || added) && current[{n, progressive}]) {
       std::fprintf(stderr, "[%zu/%zu] N=%u current, kept (--force re-bakes)\n", idx + 1, sizes.size(), n);
       work_done += cost(n);
       continue;
@@ -338,8 +351,22 @@ int bake(int argc, char** argv) {
         std::fprintf(stderr, "[%zu/%zu] N=%u start=%s qs=%.4g dynamics: %u iterations, %s, E=%.6e (%.1fs elapsed)\n",
                      idx + 1, sizes.size(), n, c.start.c_str(), c.qs, c.iterations, c.stop.c_str(), c.energy, elapsed);
     };
-    TuneResult r = tune_size(device, n, settings, progress);
     const bool fast = n > settings.fast_above;
+    Points parent;
+    if (fast) {
+      auto it = tables.find({refinement_parent(n), false});
+      if (it == tables.end()) {
+        std::fprintf(stderr, "sbn-bake: N=%u: the table of N=%u that its start refines was not baked; not written\n", n,
+                     refinement_parent(n));
+        ++failures;
+        continue;
+      }
+      for (size_t i = 0; i < it->second.table.xyz.size(); i += 3) {
+        const auto& v = it->second.table.xyz;
+        parent.push_back(glm::dvec3(v[i], v[i + 1], v[i + 2]));
+      }
+    }
+    TuneResult r = tune_size(device, n, settings, progress, fast ? &parent : nullptr);
     // At the fast sizes Fibonacci's energy comes from the approximate sum (its ratio to the
     // optimum is ~1% above the tables', far beyond the sum's error); the table's is exact.
     double fib = fast ? energy_fast(fibonacci_points(n), settings.fast_sum) : energy(fibonacci_points(n));
@@ -424,7 +451,12 @@ int bake(int argc, char** argv) {
                 {"seconds", ms(r.seconds)},
                 {"fibonacci_energy", fib},
                 {"candidates", tried}};
-    if (fast) b.tuning["fibonacci_energy_sum"] = "approximate";
+    if (fast) {
+      b.tuning["fibonacci_energy_sum"] = "approximate";
+      const Table& pt = tables.at({refinement_parent(n), false}).table;
+      b.tuning["parent"] = {{"n", pt.n}, {"energy", pt.energy}};
+      b.tuning.update(large_set_figures(unit));
+    }
     b.command = "sbn-bake --sizes " + std::to_string(n) + " --out " + out_arg + setting_flags;
     tables[{n, false}] = b;
     // Written after every size: an interrupted bake keeps what it finished.

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "metrics/energy.h"
+#include "refined_start.h"
 #include "sets/basic_sets.h"
 #include "simulation/gpu_simulation.h"
 #include "simulation/run_to_plateau.h"
@@ -58,31 +61,35 @@ Candidate run_dynamics(const Device& device, const TuneSettings& s, const std::s
 }  // namespace
 
 TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
-                     const std::function<void(const Candidate&)>& progress) {
+                     const std::function<void(const Candidate&)>& progress, const Points* parent) {
   auto t0 = Clock::now();
   TuneResult result;
   result.best.energy = INFINITY;
   double best_qs = default_qs(n, s.law);
   if (n > s.fast_above) {
-    for (uint32_t k = 0; k < random_starts(n); ++k) {
-      Candidate c;
-      c.start = "random:" + std::to_string(s.seed + k);
-      Points start = random_points(n, s.seed + k);
-      c.stop = "skipped";
-      FastDescentSettings fs;
-      fs.descent = s.descent;
-      fs.sum = s.fast_sum;
-      fs.rebuild_spacings = s.fast_rebuild_spacings;
-      fs.exact_check = false;
-      FastDescentResult d = descend_energy_fast(start, fs);
-      c.descended = c.fast = true;
-      c.builds = d.builds;
-      c.dynamics_energy = d.energy_before;
-      c.energy = d.approx_energy_after;
-      c.descent = d;
-      keep_if_lowest(result, c, start, progress);
-      result.tried.push_back(c);
-    }
+    if (!parent) throw std::invalid_argument("tune_size: N=" + std::to_string(n) + " needs the table it refines");
+    Candidate c;
+    c.start = "refined:" + std::to_string(parent->size());
+    c.stop = "skipped";
+    Points start = refine_by_four(*parent, n);
+    FastDescentSettings fs;
+    fs.descent = s.descent;
+    fs.descent.max_iterations = std::min(s.descent.max_iterations, s.fast_iterations);
+    fs.sum = s.fast_sum;
+    fs.rebuild_spacings = s.fast_rebuild_spacings;
+    fs.exact_check = false;
+    FastDescentResult d = descend_energy_fast(start, fs);
+    c.descended = c.fast = true;
+    c.builds = d.builds;
+    c.dynamics_energy = d.energy_before;
+    c.energy = d.approx_energy_after;
+    c.descent = d;
+    // One permutation for both, so the neighbour memory against the start still compares
+    // the same points.
+    seeded_shuffle(start, s.seed);
+    seeded_shuffle(c.descent.points, s.seed);
+    keep_if_lowest(result, c, start, progress);
+    result.tried.push_back(c);
     result.seconds = since(t0);
     return result;
   }

@@ -27,18 +27,21 @@ struct TuneSettings {
   // Stage 2: the descent of eq. 4, run on the best stage-1 set of every start.
   DescentSettings descent;
   // Above this size there is no stage 1 (the device's all-pairs sum costs N^2 per iteration:
-  // minutes per hundred iterations at N = 16384 on lavapipe) and stage 2 runs from the random
-  // start on the near-linear pair sum (docs/scaling.md).
+  // minutes per hundred iterations at N = 16384 on lavapipe) and stage 2 runs on the
+  // near-linear pair sum from the table of N / 4 refined (refined_start.h, docs/scaling.md).
   uint32_t fast_above = 4096;
   FastChordSettings fast_sum;
-  double fast_rebuild_spacings = 1.0;
+  double fast_rebuild_spacings = 2.0;
+  // The refined start is a crystal already: a few hundred iterations relax it, and beyond that
+  // the descent mostly follows the approximate sum's own error (docs/scaling.md).
+  uint32_t fast_iterations = 200;
 };
 
 // Seeded random starts tried at size n: many where sets are cheap and minima many.
 uint32_t random_starts(uint32_t n);
 
 struct Candidate {
-  std::string start;  // "random:SEED"
+  std::string start;  // "random:SEED", or "refined:M" above fast_above
   double qs = 0;
   uint32_t iterations = 0;     // stage 1
   std::string stop;            // stage 1: converged, plateau or iteration-limit
@@ -60,8 +63,10 @@ struct TuneResult {
 };
 
 // progress is called after each candidate's stage 1, and after each stage 2. Above
-// settings.fast_above, best.energy is the approximate sum's: the caller checks it exactly.
+// settings.fast_above, `parent` is the table of refinement_parent(n) points (required), the
+// one candidate starts from it refined, its points and start come back in one seeded shuffled
+// order, and best.energy is the approximate sum's: the caller checks it exactly.
 TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& settings,
-                     const std::function<void(const Candidate&)>& progress);
+                     const std::function<void(const Candidate&)>& progress, const Points* parent = nullptr);
 
 }  // namespace sbn
