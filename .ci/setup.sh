@@ -49,6 +49,7 @@ case "$mode" in
   # last (their "Regenerate with" is then the plain command; both bakes keep what is current).
   bake) ./build/baker/sbn-bake --progressive --sizes 4096 --out tables "${@:2}" &&
         ./build/baker/sbn-bake --sizes 32..4096 --out tables "${@:2}" ;;
-  test) cd build && ctest --output-on-failure ;;
+  # Two at a time: most tests use one core, and the suite is dominated by a few long ones.
+  test) cd build && ctest --output-on-failure -j2 ;;
   *) echo "usage: $0 bake|test|deps" >&2; exit 2 ;;
 esac

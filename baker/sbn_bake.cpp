@@ -290,7 +290,8 @@ int bake(int argc, char** argv) {
     uint32_t n = sizes[idx];
     const bool added = std::count(parents_added.begin(), parents_added.end(), n) > 0;
     if ((!force || added) && current[{n, progressive}]) {
-      std::fprintf(stderr, "[%zu/%zu] N=%u current, kept (--force re-bakes)\n", idx + 1, sizes.size(), n);
+      std::fprintf(stderr, "[%zu/%zu] N=%u current, kept (%s)\n", idx + 1, sizes.size(), n,
+                   added ? "a start's parent: --force does not re-bake it" : "--force re-bakes");
       work_done += cost(n);
       continue;
     }

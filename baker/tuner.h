@@ -30,7 +30,9 @@ struct TuneSettings {
   // minutes per hundred iterations at N = 16384 on lavapipe) and stage 2 runs on the
   // near-linear pair sum from the table of N / 4 refined (refined_start.h, docs/scaling.md).
   uint32_t fast_above = 4096;
-  FastChordSettings fast_sum;
+  // 12 nodes, not the sum's default 8: near a minimum the tangential gradient is small, and at
+  // 8 nodes the sum's error was 58-70% of it at N = 16384-65536 (0.3% at 12; docs/scaling.md).
+  FastChordSettings fast_sum{12, 0.9, 64};
   double fast_rebuild_spacings = 2.0;
   // The refined start is a crystal already: a few hundred iterations relax it, and beyond that
   // the descent mostly follows the approximate sum's own error (docs/scaling.md).

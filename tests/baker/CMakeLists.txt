@@ -16,7 +16,7 @@ add_test(NAME baker.sbn_bake_interrupt
 set_tests_properties(baker.sbn_bake_interrupt PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
 
 add_executable(committed_tables_tests committed_tables_test.cpp)
-target_link_libraries(committed_tables_tests PRIVATE sbn_table_manifest sbn_quality sbn_descent GTest::gtest_main)
+target_link_libraries(committed_tables_tests PRIVATE sbn_baker sbn_table_manifest sbn_quality sbn_descent GTest::gtest_main)
 target_compile_definitions(committed_tables_tests PRIVATE SBN_COMMITTED_TABLES="${PROJECT_SOURCE_DIR}/tables")
 gtest_discover_tests(committed_tables_tests TEST_PREFIX baker. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")
 

@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <map>
 
+#include "large_structure.h"
 #include "metrics/energy.h"
 #include "metrics/prefix_energy.h"
 #include "metrics/structure.h"
 #include "sets/basic_sets.h"
 #include "simulation/energy_descent.h"
+#include "sphere_delaunay.h"
 #include "tables/manifest.h"
 #include "tables/table_loader.h"
 #include "util/conjectured_optimum.h"
@@ -58,15 +60,37 @@ TEST(CommittedTables, EveryTableIsStructureFree) {
     if (e.progressive) continue;  // its prefixes: CommittedTables.ProgressivePrefixes
     const auto& s = e.tuning.at("structure");
     EXPECT_FALSE(s.at("structured").get<bool>()) << e.name << ": " << s.at("verdict");
-    EXPECT_EQ(e.tuning.at("start").get<std::string>().rfind("random:", 0), 0u) << e.name << ": not a random start";
+    Points p = points_of(e);
+    const std::string start = e.tuning.at("start").get<std::string>();
+    if (start.rfind("refined:", 0) == 0) {
+      // Above 4096: a refined smaller table, kept close by design; the stored order is judged
+      // (recomputed here), and the crystal figures recorded are those of the stored floats.
+      EXPECT_GT(e.n, 4096u) << e.name;
+      EXPECT_LE(order_mixing(p).z, kMaxOrderZ) << e.name;
+      CrystalFigures c = crystal_figures(p.size(), delaunay_edges(sphere_delaunay(p)));
+      EXPECT_EQ(e.tuning.at("crystal").at("defects").get<uint32_t>(), c.defects) << e.name;
+      continue;
+    }
+    EXPECT_EQ(start.rfind("random:", 0), 0u) << e.name << ": not a random start";
     // Recomputed from the stored floats: the spectral part where it is judged, and the
     // neighbour memory against the recorded random start.
-    Points p = points_of(e);
-    uint64_t seed = std::stoull(e.tuning.at("start").get<std::string>().substr(7));
+    uint64_t seed = std::stoull(start.substr(7));
     EXPECT_LE(neighbour_memory(p, random_points(e.n, seed)), kMaxNeighbourMemory) << e.name;
     if (p.size() >= kMinRoughnessN && p.size() <= 2048) {
       EXPECT_LE(spectral_roughness(p), kMaxSpectralRoughness) << e.name;
     }
+  }
+}
+
+TEST(CommittedTables, LargeTablesReachTheTargetRatioExactly) {
+  // Above 4096 the bake descends on an approximate sum; the energy recorded is the exact one on
+  // the stored floats, and it is within 1.0015 of the conjectured optimum.
+  Manifest m = read_manifest(kDir + "/manifest.json");
+  for (const auto& e : m.tables) {
+    if (e.n <= 4096 || e.progressive) continue;
+    double exact = energy(points_of(e));
+    EXPECT_NEAR(exact, e.energy, 1e-12 * exact) << e.name;
+    EXPECT_LE(exact, 1.0015 * conjectured_optimum(e.n)) << e.name;
   }
 }
 

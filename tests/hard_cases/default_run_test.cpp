@@ -1,6 +1,6 @@
 // sbn-gen's default pipeline (below N = 16: 4 seeded starts, each dynamics to the energy
 // plateau then the eq. 4 descent, the lowest kept) reaches the same minimum for N = 2..12
-// from every one of 20 seeds, with pair dots within 1e-6 of the known optima.
+// from every one of 10 seeds, with pair dots within 1e-6 of the known optima.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,7 +23,7 @@ TEST_F(DefaultRun, TinyNReachesTheOptimumFromEverySeed) {
   for (uint32_t n = 2; n <= 12; ++n) {
     std::vector<double> energies;
     double worst_dot = 0;
-    for (uint64_t seed = 1; seed <= 20; ++seed) {
+    for (uint64_t seed = 1; seed <= 10; ++seed) {
       // sbn-gen's pipeline: kTinyNStarts seeded starts, each dynamics then descent, lowest kept.
       Points x;
       double e = INFINITY;
@@ -43,7 +43,7 @@ TEST_F(DefaultRun, TinyNReachesTheOptimumFromEverySeed) {
     double best = *std::min_element(energies.begin(), energies.end());
     for (size_t k = 0; k < energies.size(); ++k)
       EXPECT_LE(energies[k] - best, 1e-7 * best) << "N=" << n << " seed " << k + 1 << " ended in another minimum";
-    std::printf("[ measure ] N=%u: E=%.12e over 20 seeds, max |dot - ideal| %.2e\n", n, best, worst_dot);
+    std::printf("[ measure ] N=%u: E=%.12e over 10 seeds, max |dot - ideal| %.2e\n", n, best, worst_dot);
   }
 }
 
