@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "progressive_bake.h"
+#include "refined_start.h"
 #include "size_spec.h"
 
 namespace sbn {
@@ -59,6 +60,9 @@ BakeOptions parse_bake_options(const Args& args) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--sizes: ") + e.what());
   }
+  o.progressive = args.has("progressive");
+  // Above fast_above a size starts from the table of a quarter its size: bake those first.
+  if (!o.progressive) o.sizes = with_refinement_parents(o.sizes, TuneSettings{}.fast_above, o.parents_added);
   o.out = args.get("out", "tables");
   check_out_name(o.out);
   o.out_arg = shell_word(o.out);

@@ -13,10 +13,11 @@
 namespace sbn {
 
 struct BakeOptions {
-  std::vector<uint32_t> sizes;
-  std::string sizes_spec;  // --sizes as given, for the regenerating command
-  std::string out;         // --out as given
-  std::string out_arg;     // --out as one shell word, as the regenerating command writes it
+  std::vector<uint32_t> sizes;          // with the refinement parents the sizes above 4096 need
+  std::vector<uint32_t> parents_added;  // sizes added as parents, not asked for (refined_start.h)
+  std::string sizes_spec;               // --sizes as given, for the regenerating command
+  std::string out;                      // --out as given
+  std::string out_arg;                  // --out as one shell word, as the regenerating command writes it
   bool force = false;
   bool progressive = false;
   TuneSettings settings;

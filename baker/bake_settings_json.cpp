@@ -1,5 +1,7 @@
 #include "bake_settings_json.h"
 
+#include <algorithm>
+
 namespace sbn {
 
 nlohmann::json plain_settings_json(const TuneSettings& settings, uint32_t n, const std::string& device,
@@ -25,7 +27,9 @@ nlohmann::json plain_settings_json(const TuneSettings& settings, uint32_t n, con
                          {"nodes", settings.fast_sum.nodes},
                          {"theta", settings.fast_sum.theta},
                          {"leaf_size", settings.fast_sum.leaf_size},
-                         {"rebuild_spacings", settings.fast_rebuild_spacings}};
+                         {"rebuild_spacings", settings.fast_rebuild_spacings},
+                         {"max_iterations", std::min(settings.descent.max_iterations, settings.fast_iterations)},
+                         {"start", "refined table of N/4, seeded shuffle"}};
   return j;
 }
 

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "large_figures.h"
 #include "large_structure.h"
 #include "metrics/energy.h"
 #include "metrics/structure.h"
@@ -96,7 +97,11 @@ nlohmann::json plain_tuning_json(const TuneResult& r, const Points& unit, Law la
                            {"seconds", ms(r.seconds)},
                            {"fibonacci_energy", t.fibonacci_energy},
                            {"candidates", tried}};
-  if (t.fast) tuning["fibonacci_energy_sum"] = "approximate";
+  if (t.fast) {
+    tuning["fibonacci_energy_sum"] = "approximate";
+    tuning["parent"] = {{"n", t.parent_n}, {"energy", t.parent_energy}};
+    tuning.update(large_set_figures(unit));
+  }
   return tuning;
 }
 

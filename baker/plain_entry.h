@@ -25,6 +25,8 @@ struct PlainTuning {
   double exact_energy = 0;   // the table's
   double exact_seconds = 0;  // of the exact sum
   bool fast = false;         // above TuneSettings::fast_above: no dynamics, the near-linear sum
+  uint32_t parent_n = 0;     // with fast: the table the start refined
+  double parent_energy = 0;
 };
 
 // The entry's "tuning" object; unit: StoredTable::unit.

@@ -1,6 +1,7 @@
 // sbn-bake: bakes one tuned spherical blue noise set per size into tables a renderer embeds.
 // The command line is bake_options.*, the manifest's settings bake_settings_json.*, the
 // entries plain_entry.* and progressive_entry.*, the progress lines bake_log.*.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include "plain_entry.h"
 #include "progressive_bake.h"
 #include "progressive_entry.h"
+#include "refined_start.h"
 #include "sets/basic_sets.h"
 #include "tables/manifest.h"
 #include "tuner.h"
@@ -44,8 +46,9 @@ std::string help() {
          "if its size is in SPEC (else the bake stops: nothing is dropped).\n"
          "\n"
          "  --sizes SPEC         N, A..B (doubling: 32..4096), A..B:S (step S), comma lists;\n"
-         "                       each size 2..65536; above 4096 no dynamics: the descent runs\n"
-         "                       from the random start on a near-linear pair sum (docs/scaling.md)\n"
+         "                       each size 2..65536; above 4096 no dynamics: the table of N/4\n"
+         "                       (baked first if DIR lacks it) is refined to N points and descended\n"
+         "                       on a near-linear pair sum, its order a seeded shuffle (docs/scaling.md)\n"
          "  --out DIR            output directory (default tables)\n"
          "  --law L              " +
          law_help() +
@@ -218,8 +221,21 @@ bool bake_plain_size(BakeRun& run, const SizeLog& log) {
   const uint32_t n = log.n;
   const TuneSettings& settings = run.o.settings;
   auto progress = [&](const Candidate& c) { log.candidate(c, seconds_since(run.t0)); };
-  TuneResult r = tune_size(run.device, n, settings, progress);
   const bool fast = n > settings.fast_above;
+  const Table* parent_table = nullptr;
+  Points parent;
+  if (fast) {
+    auto it = run.tables.find({refinement_parent(n), false});
+    if (it == run.tables.end()) {
+      std::fprintf(stderr, "sbn-bake: N=%u: the table of N=%u that its start refines was not baked; not written\n", n,
+                   refinement_parent(n));
+      return false;
+    }
+    parent_table = &it->second.table;
+    for (size_t i = 0; i + 2 < parent_table->xyz.size(); i += 3)
+      parent.push_back(glm::dvec3(parent_table->xyz[i], parent_table->xyz[i + 1], parent_table->xyz[i + 2]));
+  }
+  TuneResult r = tune_size(run.device, n, settings, progress, fast ? &parent : nullptr);
   // At the fast sizes Fibonacci's energy comes from the approximate sum (its ratio to the
   // optimum is ~1% above the tables', far beyond the sum's error); the table's is exact.
   double fib = fast ? energy_fast(fibonacci_points(n), settings.fast_sum) : energy(fibonacci_points(n));
@@ -239,7 +255,8 @@ bool bake_plain_size(BakeRun& run, const SizeLog& log) {
               stored.table.energy / conjectured_optimum(n), r.best.energy, stored.exact_seconds);
   TableSetEntry b;
   b.tuning = plain_tuning_json(r, stored.unit, settings.law,
-                               {run.plain_settings(n), fib, stored.table.energy, stored.exact_seconds, fast});
+                               {run.plain_settings(n), fib, stored.table.energy, stored.exact_seconds, fast,
+                                fast ? parent_table->n : 0, fast ? parent_table->energy : 0});
   b.table = std::move(stored.table);
   b.command = run.command(n);
   run.tables[{n, false}] = b;
@@ -259,6 +276,9 @@ int bake(int argc, char** argv) {
     list += std::to_string(n);
   }
   std::fprintf(stderr, "sbn-bake: sizes %s\n", list.c_str());
+  for (uint32_t p : o.parents_added)
+    std::fprintf(stderr, "sbn-bake: N=%u is added: the start of N=%u refines it (kept if current, even with --force)\n",
+                 p, 4 * p);
 
   DeviceSession session = open_device(args);
   OutputDirectory out = open_output_directory(o.out);
@@ -273,8 +293,10 @@ int bake(int argc, char** argv) {
   int failures = 0;
   for (size_t idx = 0; idx < o.sizes.size(); ++idx) {
     const SizeLog log{idx + 1, o.sizes.size(), o.sizes[idx]};
-    if (!o.force && existing.current[{log.n, o.progressive}]) {
-      std::fprintf(stderr, "[%zu/%zu] N=%u current, kept (--force re-bakes)\n", log.index, log.count, log.n);
+    const bool added = std::count(o.parents_added.begin(), o.parents_added.end(), log.n) > 0;
+    if ((!o.force || added) && existing.current[{log.n, o.progressive}]) {
+      std::fprintf(stderr, "[%zu/%zu] N=%u current, kept (%s)\n", log.index, log.count, log.n,
+                   added ? "a start's parent: --force does not re-bake it" : "--force re-bakes");
       run.work_done += run.cost(log.n);
       continue;
     }
