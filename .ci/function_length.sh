@@ -8,10 +8,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 MAX_LINES=${SBN_MAX_FUNCTION_LINES:-80}
-# Functions still over the limit, to be split; each stays reported, not counted as failing.
-KNOWN=("src/simulation/fast_chord_sum.cpp sbn::FastChordSum::FastChordSum"
-       "src/simulation/fast_chord_sum.cpp sbn::FastChordSum::sum_and_gradient"
-       "src/simulation/fast_energy_descent.cpp sbn::descend_energy_fast")
 if command -v lizard >/dev/null; then
   lizard=lizard
 else
@@ -38,14 +34,8 @@ while IFS= read -r line; do
   file=${line%%:*}
   name=$(sed -E 's/^[^ ]+ warning: (.*) has [0-9]+ NLOC.*/\1/' <<<"$line")
   length=$(sed -E 's/.* ([0-9]+) length.*/\1/' <<<"$line")
-  known=0
-  for k in "${KNOWN[@]}"; do [ "$k" = "$file $name" ] && known=1; done
-  if [ $known = 1 ]; then
-    echo "function_length: known, to be split: $file $name ($length lines)"
-  else
-    echo "function_length: $file: $name is $length lines (at most $MAX_LINES)" >&2
-    failed=1
-  fi
+  echo "function_length: $file: $name is $length lines (at most $MAX_LINES)" >&2
+  failed=1
 done <<<"$report"
 [ $failed = 0 ] || exit 1
-echo "function_length: no other function in src/ and baker/ over $MAX_LINES lines (${#files[@]} files)"
+echo "function_length: no function in src/ and baker/ over $MAX_LINES lines (${#files[@]} files)"

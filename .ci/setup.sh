@@ -12,7 +12,7 @@ packages=(cmake ninja-build g++ pkg-config googletest libgtest-dev
           mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
           glslang-tools glslang-dev spirv-tools libglm-dev nlohmann-json3-dev libssl-dev
           libtinygltf-dev libopenexr-dev libstb-dev libpng-dev libjpeg62-turbo-dev clang libclang-rt-dev
-          liblbfgs-dev clang-format python3 python3-venv)
+          liblbfgs-dev libqhull-dev clang-format python3 python3-venv)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -48,7 +48,7 @@ case "$mode" in
   # The progressive table first, so the plain bake writes the index header and the manifest
   # last (their "Regenerate with" is then the plain command; both bakes keep what is current).
   bake) ./build/baker/sbn-bake --progressive --sizes 4096 --out tables "${@:2}" &&
-        ./build/baker/sbn-bake --sizes 32..4096 --out tables "${@:2}" ;;
+        ./build/baker/sbn-bake --sizes 32..16384 --out tables "${@:2}" ;;
   # Two at a time: most tests use one core, and the suite is dominated by a few long ones.
   test) cd build && ctest --output-on-failure -j2 ;;
   *) echo "usage: $0 bake|test|deps" >&2; exit 2 ;;

@@ -58,6 +58,34 @@ Candidate run_dynamics(const Device& device, const TuneSettings& s, const std::s
   c.seconds = since(t0);
   return c;
 }
+// Above fast_above: one candidate, the parent refined and descended on the near-linear sum;
+// its points and start come back in one seeded shuffled order.
+void tune_refined(TuneResult& result, uint32_t n, const TuneSettings& s, const Points& parent,
+                  const std::function<void(const Candidate&)>& progress) {
+  Candidate c;
+  c.start = "refined:" + std::to_string(parent.size());
+  c.stop = "skipped";
+  Points start = refine_by_four(parent, n);
+  FastDescentSettings fs;
+  fs.descent = s.descent;
+  fs.descent.max_iterations = std::min(s.descent.max_iterations, s.fast_iterations);
+  fs.sum = s.fast_sum;
+  fs.rebuild_spacings = s.fast_rebuild_spacings;
+  fs.exact_check = false;
+  FastDescentResult d = descend_energy_fast(start, fs);
+  c.descended = c.fast = true;
+  c.builds = d.builds;
+  c.dynamics_energy = d.energy_before;
+  c.energy = d.approx_energy_after;
+  c.descent = d;
+  // One permutation for both, so the neighbour memory against the start still compares
+  // the same points.
+  seeded_shuffle(start, s.seed);
+  seeded_shuffle(c.descent.points, s.seed);
+  keep_if_lowest(result, c, start, progress);
+  result.tried.push_back(c);
+}
+
 }  // namespace
 
 TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
@@ -68,28 +96,7 @@ TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
   double best_qs = default_qs(n, s.law);
   if (n > s.fast_above) {
     if (!parent) throw std::invalid_argument("tune_size: N=" + std::to_string(n) + " needs the table it refines");
-    Candidate c;
-    c.start = "refined:" + std::to_string(parent->size());
-    c.stop = "skipped";
-    Points start = refine_by_four(*parent, n);
-    FastDescentSettings fs;
-    fs.descent = s.descent;
-    fs.descent.max_iterations = std::min(s.descent.max_iterations, s.fast_iterations);
-    fs.sum = s.fast_sum;
-    fs.rebuild_spacings = s.fast_rebuild_spacings;
-    fs.exact_check = false;
-    FastDescentResult d = descend_energy_fast(start, fs);
-    c.descended = c.fast = true;
-    c.builds = d.builds;
-    c.dynamics_energy = d.energy_before;
-    c.energy = d.approx_energy_after;
-    c.descent = d;
-    // One permutation for both, so the neighbour memory against the start still compares
-    // the same points.
-    seeded_shuffle(start, s.seed);
-    seeded_shuffle(c.descent.points, s.seed);
-    keep_if_lowest(result, c, start, progress);
-    result.tried.push_back(c);
+    tune_refined(result, n, s, *parent, progress);
     result.seconds = since(t0);
     return result;
   }

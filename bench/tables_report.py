@@ -37,13 +37,20 @@ def main():
         paper_cell = f"{paper[0]:.4g} ({paper[1]})" if paper else "-"
         stages = tuning.get("stages", [{}, {}])
         st = tuning.get("structure", {})
-        judged = "" if st.get("roughness_judged") else " (not judged)"
         ratio = f"{t['energy'] / pol[n]:.9f}" if n in pol else "-"
+        if len(stages) == 1:  # above 4096: no dynamics; the order is judged (docs/scaling.md)
+            dynamics, descent = "-", stages[0].get("iterations", "?")
+            c, o = tuning.get("crystal", {}), tuning.get("order_mixing", {})
+            structure = (f"{c.get('defects', '?')} defects, order z {o.get('z', float('nan')):.2f}, "
+                         f"memory {st.get('neighbour_memory', float('nan')):.3f} (not judged): {st.get('verdict', '?')}")
+        else:
+            dynamics, descent = stages[0].get("iterations", "?"), stages[1].get("iterations", "?")
+            judged = "" if st.get("roughness_judged") else " (not judged)"
+            structure = (f"{st.get('spectral_roughness', float('nan')):.3f}{judged}, "
+                         f"{st.get('neighbour_memory', float('nan')):.3f}: {st.get('verdict', '?')}")
         print(f"| {n} | {t['qs']:.4g} | {t['energy']:.7e} | {tuning.get('fibonacci_energy', float('nan')):.6e} | "
               f"{paper_cell} | {t['energy_ratio_to_optimum']:.5f} | {ratio} | {tuning.get('start', '?')} | "
-              f"{stages[0].get('iterations', '?')} | {stages[1].get('iterations', '?')} | "
-              f"{st.get('spectral_roughness', float('nan')):.3f}{judged}, {st.get('neighbour_memory', float('nan')):.3f}: "
-              f"{st.get('verdict', '?')} | {tuning.get('seconds', '?')} |")
+              f"{dynamics} | {descent} | {structure} | {tuning.get('seconds', '?')} |")
 
 
 if __name__ == "__main__":

@@ -124,11 +124,23 @@ FastChordSum::FastChordSum(const Soa& p, const FastChordSettings& s) : s_(s), n_
   if (s.nodes < 2 || s.nodes > 16) throw std::invalid_argument("fast chord sum: nodes must be 2..16");
   if (!(s.theta > 0 && s.theta < 1)) throw std::invalid_argument("fast chord sum: theta must be in (0, 1)");
   if (s.leaf_size < 1) throw std::invalid_argument("fast chord sum: leaf_size must be at least 1");
+  // Chebyshev nodes of the first kind.
   const int q = int(s.nodes);
-
-  // Chebyshev nodes of the first kind and the interpolation basis.
   std::vector<double> t(q);
   for (int k = 0; k < q; ++k) t[k] = std::cos((2 * k + 1) * std::numbers::pi / (2 * q));
+  build_basis(t);
+  build_cells(p);
+  place_nodes(t);
+  for (int a = 0; a < 6; ++a)
+    for (int b = a; b < 6; ++b)
+      if (cells_[a].end > cells_[a].begin && cells_[b].end > cells_[b].begin) visit(a, b);
+  build_far_blocks();
+  cut_work();
+}
+
+// The interpolation basis, and the child-to-parent transforms of each half.
+void FastChordSum::build_basis(const std::vector<double>& t) {
+  const int q = int(s_.nodes);
   basis_.assign(size_t(q) * q, 0);
   for (int k = 0; k < q; ++k)
     for (int m = 0; m < q; ++m)
@@ -141,8 +153,10 @@ FastChordSum::FastChordSum(const Soa& p, const FastChordSettings& s) : s_(s), n_
       for (int k = 0; k < q; ++k) m2m_[h][k * q + l] = L[k];
     }
   }
+}
 
-  // Faces, then quadtrees in (a, b) at the build positions.
+// Faces, then quadtrees in (a, b) at the build positions.
+void FastChordSum::build_cells(const Soa& p) {
   face_.resize(n_);
   std::vector<double> pa(n_), pb(n_);
   std::vector<uint32_t> count(6, 0);
@@ -169,7 +183,7 @@ FastChordSum::FastChordSum(const Soa& p, const FastChordSettings& s) : s_(s), n_
   std::vector<int> depth(6, 0);
   for (size_t ci = 0; ci < cells_.size(); ++ci) {
     Cell c = cells_[ci];
-    if (c.end - c.begin <= s.leaf_size || depth[ci] >= kMaxDepth) continue;
+    if (c.end - c.begin <= s_.leaf_size || depth[ci] >= kMaxDepth) continue;
     const double ha = c.a0 + c.side / 2, hb = c.b0 + c.side / 2;
     auto quadrant = [&](uint32_t i) { return (pa[i] >= ha ? 1 : 0) + (pb[i] >= hb ? 2 : 0); };
     std::stable_sort(order_.begin() + c.begin, order_.begin() + c.end,
@@ -193,8 +207,11 @@ FastChordSum::FastChordSum(const Soa& p, const FastChordSettings& s) : s_(s), n_
       pos = end;
     }
   }
+}
 
-  // Centres, radii (the farthest of the corners and edge midpoints) and interpolation nodes.
+// Centres, radii (the farthest of the corners and edge midpoints) and interpolation nodes.
+void FastChordSum::place_nodes(const std::vector<double>& t) {
+  const int q = int(s_.nodes);
   node_xyz_.resize(cells_.size() * size_t(q) * q * 3);
   for (size_t ci = 0; ci < cells_.size(); ++ci) {
     Cell& c = cells_[ci];
@@ -216,14 +233,12 @@ FastChordSum::FastChordSum(const Soa& p, const FastChordSettings& s) : s_(s), n_
     if (c.leaf) ++stats_.leaves;
   }
   stats_.cells = cells_.size();
+}
 
-  for (int a = 0; a < 6; ++a)
-    for (int b = a; b < 6; ++b)
-      if (cells_[a].end > cells_[a].begin && cells_[b].end > cells_[b].begin) visit(a, b);
-
-  // The kernel between the nodes of each far pair: the nodes are fixed by the cells, so the
-  // blocks hold for every evaluation of this structure.
-  const size_t q2 = size_t(q) * q;
+// The kernel between the nodes of each far pair: the nodes are fixed by the cells, so the
+// blocks hold for every evaluation of this structure.
+void FastChordSum::build_far_blocks() {
+  const size_t q2 = size_t(s_.nodes) * s_.nodes;
   blocks_.resize(far_.size() * q2 * q2);
 #pragma omp parallel for schedule(dynamic, 16) if (n_ >= 4096)
   for (long e = 0; e < long(far_.size()); ++e) {
@@ -233,7 +248,11 @@ FastChordSum::FastChordSum(const Soa& p, const FastChordSettings& s) : s_(s), n_
       for (size_t l = 0; l < q2; ++l) K[k * q2 + l] = chord(na + 3 * k, nb + 3 * l);
   }
   stats_.block_bytes = blocks_.size() * sizeof(double);
+}
 
+// Chunks of equal cost for the threads, and the counts.
+void FastChordSum::cut_work() {
+  const size_t q2 = size_t(s_.nodes) * s_.nodes;
   const double q4 = double(q2) * double(q2);
   std::vector<double> near_cost, far_cost;
   for (auto [a, b] : near_) {
@@ -295,8 +314,25 @@ double FastChordSum::sum_and_gradient(const Soa& p, Soa& grad) const {
     x[k] = p.x[i], y[k] = p.y[i], z[k] = p.z[i];
   }
 
-  // Upward: each leaf's node weights from its points, then parents from children (exact:
-  // a parent's basis is a polynomial of the children's degree on each child).
+  std::vector<double> w = upward(x, y, z), phi(nc * q2, 0.0), g(3 * size_t(n), 0.0);
+  const double total = interact(x, y, z, w, phi, g);
+  downward(phi);
+  double *gx = g.data(), *gy = gx + n, *gz = gy + n;
+  leaf_gradients(x, y, z, phi, gx, gy, gz);
+  for (long k = 0; k < n; ++k) {
+    uint32_t i = order_[k];
+    grad.x[i] = 2 * gx[k], grad.y[i] = 2 * gy[k], grad.z[i] = 2 * gz[k];  // 2: both orders of each pair
+  }
+  return 2 * total;
+}
+
+// Upward: each leaf's node weights from its points, then parents from children (exact:
+// a parent's basis is a polynomial of the children's degree on each child).
+std::vector<double> FastChordSum::upward(const std::vector<double>& x, const std::vector<double>& y,
+                                         const std::vector<double>& z) const {
+  const int q = int(s_.nodes), q2 = q * q;
+  const long n = long(n_);
+  const size_t nc = cells_.size();
   std::vector<double> w(nc * q2, 0.0);
 #pragma omp parallel for schedule(dynamic, 8) if (n >= 4096)
   for (long ci = 0; ci < long(nc); ++ci) {
@@ -336,8 +372,17 @@ double FastChordSum::sum_and_gradient(const Soa& p, Soa& grad) const {
         }
     }
   }
+  return w;
+}
 
-  // Near pairs exactly and far pairs through the nodes, in chunks with their own accumulators.
+// Near pairs exactly and far pairs through the nodes, in chunks with their own accumulators
+// added in a fixed order. Adds the far pairs' potential at the nodes to phi and the near
+// pairs' gradient to g (x, y, z blocks); returns half the ordered-pair sum.
+double FastChordSum::interact(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& z,
+                              const std::vector<double>& w, std::vector<double>& phi, std::vector<double>& g) const {
+  const int q2 = int(s_.nodes * s_.nodes);
+  const long n = long(n_);
+  const size_t nc = cells_.size();
   std::vector<double> gbuf(size_t(kChunks) * 3 * n, 0.0), phibuf(size_t(kChunks) * nc * q2, 0.0);
   std::vector<double> sums(2 * kChunks, 0.0);
 #pragma omp parallel for schedule(dynamic, 1) if (n >= 4096)
@@ -378,16 +423,21 @@ double FastChordSum::sum_and_gradient(const Soa& p, Soa& grad) const {
   }
   double total = 0, comp = 0;
   for (double v : sums) kahan_add(total, comp, v);
-  std::vector<double> phi(nc * q2, 0.0), g(3 * size_t(n), 0.0);
   for (int ch = 0; ch < kChunks; ++ch) {
     const double* src = &phibuf[size_t(ch) * nc * q2];
     for (size_t i = 0; i < phi.size(); ++i) phi[i] += src[i];
     const double* gs = &gbuf[size_t(ch) * 3 * n];
     for (size_t i = 0; i < g.size(); ++i) g[i] += gs[i];
   }
+  return total;
+}
 
-  // Downward: children take their parent's potential at their nodes (the transpose of the
-  // upward step), and each leaf's points take the gradient of the interpolated potential.
+// Downward: children take their parent's potential at their nodes (the transpose of the
+// upward step).
+void FastChordSum::downward(std::vector<double>& phi) const {
+  const int q = int(s_.nodes), q2 = q * q;
+  const size_t nc = cells_.size();
+  std::vector<double> tmp(q2);
   for (size_t ci = 0; ci < nc; ++ci) {
     const Cell& c = cells_[ci];
     for (int k = 0; k < 4; ++k) {
@@ -408,7 +458,15 @@ double FastChordSum::sum_and_gradient(const Soa& p, Soa& grad) const {
         }
     }
   }
-  double *gx = g.data(), *gy = gx + n, *gz = gy + n;
+}
+
+// Each leaf's points take the gradient of the interpolated potential.
+void FastChordSum::leaf_gradients(const std::vector<double>& x, const std::vector<double>& y,
+                                  const std::vector<double>& z, const std::vector<double>& phi, double* gx, double* gy,
+                                  double* gz) const {
+  const int q = int(s_.nodes), q2 = q * q;
+  const long n = long(n_);
+  const size_t nc = cells_.size();
 #pragma omp parallel for schedule(dynamic, 8) if (n >= 4096)
   for (long ci = 0; ci < long(nc); ++ci) {
     const Cell& c = cells_[ci];
@@ -437,11 +495,6 @@ double FastChordSum::sum_and_gradient(const Soa& p, Soa& grad) const {
       gx[k] += gp[0], gy[k] += gp[1], gz[k] += gp[2];
     }
   }
-  for (long k = 0; k < n; ++k) {
-    uint32_t i = order_[k];
-    grad.x[i] = 2 * gx[k], grad.y[i] = 2 * gy[k], grad.z[i] = 2 * gz[k];  // 2: both orders of each pair
-  }
-  return 2 * total;
 }
 
 }  // namespace sbn

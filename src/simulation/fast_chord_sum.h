@@ -56,7 +56,21 @@ class FastChordSum {
     bool leaf = true;
     double cx = 0, cy = 0, cz = 0, radius = 0;  // centre (unit vector) and chord radius
   };
+  // Build steps, in order.
+  void build_basis(const std::vector<double>& t);
+  void build_cells(const Soa& p);
+  void place_nodes(const std::vector<double>& t);
   void visit(int a, int b);
+  void build_far_blocks();
+  void cut_work();
+  // Evaluation steps, on the positions in cell order.
+  using Column = std::vector<double>;
+  std::vector<double> upward(const Column& x, const Column& y, const Column& z) const;
+  double interact(const Column& x, const Column& y, const Column& z, const std::vector<double>& w,
+                  std::vector<double>& phi, std::vector<double>& g) const;
+  void downward(std::vector<double>& phi) const;
+  void leaf_gradients(const Column& x, const Column& y, const Column& z, const std::vector<double>& phi, double* gx,
+                      double* gy, double* gz) const;
 
   FastChordSettings s_;
   size_t n_ = 0;

@@ -26,6 +26,18 @@ Soa to_soa(const Points& p) {
   return s;
 }
 
+// The rms over points of the gradient's part tangent to the sphere.
+double tangential_rms(const Soa& unit, const Soa& g) {
+  const size_t n = unit.x.size();
+  double g2 = 0;
+  for (size_t i = 0; i < n; ++i) {
+    glm::dvec3 u(unit.x[i], unit.y[i], unit.z[i]), gi(g.x[i], g.y[i], g.z[i]);
+    glm::dvec3 t = gi - glm::dot(gi, u) * u;
+    g2 += glm::dot(t, t);
+  }
+  return std::sqrt(g2 / double(n));
+}
+
 }  // namespace
 
 double energy_fast(const Points& points, const FastChordSettings& settings) {
@@ -97,13 +109,7 @@ FastDescentResult descend_energy_fast(const Points& start, const FastDescentSett
       Soa unit = to_soa(points), g(n);
       double fx = f(unit, g);
       r.approx_energy_after = std::sqrt(std::max(0.0, fx - 2.0 / 3.0));
-      double g2 = 0;
-      for (size_t i = 0; i < n; ++i) {
-        glm::dvec3 u(unit.x[i], unit.y[i], unit.z[i]), gi(g.x[i], g.y[i], g.z[i]);
-        glm::dvec3 t = gi - glm::dot(gi, u) * u;
-        g2 += glm::dot(t, t);
-      }
-      r.gradient_rms = std::sqrt(g2 / double(n));
+      r.gradient_rms = tangential_rms(unit, g);
       break;
     }
   }
