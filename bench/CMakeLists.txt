@@ -77,3 +77,6 @@ target_compile_definitions(sbn-pipeline-cost PRIVATE SBN_GLSLANG="$<TARGET_FILE:
 # (docs/scaling.md, made by bench/scaling.sh).
 add_executable(sbn-fast-chord fast_chord.cpp)
 target_link_libraries(sbn-fast-chord PRIVATE sbn_args sbn_descent sbn_sets sbn_util)
+# Crystal figures and the stored-order test of point files (docs/scaling.md).
+add_executable(sbn-crystal crystal_figures.cpp)
+target_link_libraries(sbn-crystal PRIVATE sbn_args sbn_baker sbn_sets sbn_util)
