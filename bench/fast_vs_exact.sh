@@ -1,23 +1,24 @@
 #!/usr/bin/env bash
 # Does the descent on the near-linear sum reach the minimum the exact descent reaches? At
-# N = 4096, from one start (sbn_4096 with every point moved by a seeded Gaussian of 0.3 mean
-# spacings, so the descent has work to do), both run to convergence; the fast one with leaves
+# N = 4096, from one start (sbn_4096 with every point moved by a seeded Gaussian of SIGMA mean
+# spacings: small enough that both descents stay in the table's basin), both run to convergence; the fast one with leaves
 # of 16 so that most pairs go through the far field (at the default 64 almost all are exact at
-# this size). Both final energies are exact sums. Writes docs/scaling/fast_vs_exact.csv.
-# usage: bash bench/fast_vs_exact.sh [BUILD_DIR] [NODES...]   (default nodes: 8 12)
+# this size). Both final energies are exact sums. Writes docs/scaling/fast_vs_exact_SIGMA.csv.
+# usage: bash bench/fast_vs_exact.sh [BUILD_DIR] [SIGMA] [NODES...]   (default 0.05, nodes 8 12)
 set -euo pipefail
 build=${1:-build}
-shift || true
+sigma=${2:-0.05}
+shift 2 || shift $# || true
 nodes=("$@")
 [ ${#nodes[@]} -gt 0 ] || nodes=(8 12)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$build/src/sbn-table" dump tables/sbn_4096.bin > "$work/table.txt"
-python3 - "$work/table.txt" "$work/start.txt" <<'PY'
+python3 - "$work/table.txt" "$work/start.txt" "$sigma" <<'PY'
 import math, random, sys
 pts = [tuple(map(float, l.split())) for l in open(sys.argv[1])]
 rng = random.Random(1)  # Mersenne Twister: the same stream on every Python
-s = 0.3 * math.sqrt(4 * math.pi / len(pts))
+s = float(sys.argv[3]) * math.sqrt(4 * math.pi / len(pts))
 with open(sys.argv[2], "w") as f:
     for p in pts:
         q = [c + rng.gauss(0, s) for c in p]
@@ -27,12 +28,12 @@ PY
 descend() {  # descend LABEL ARGS...: prints LABEL,energy,iterations,stop,seconds
   local label=$1; shift
   "$build/src/sbn-descend" "$work/start.txt" --iterations 20000 --stall 1e-13 "$@" 2>&1 |
-    tail -1 | sed -E 's/.*energy_after=([^ ]+).* iterations=([^ ]+).* stop=([^ ]+).* seconds=([^ ]+).*/'"$label"',\1,\2,\3,\4/'
+    tail -1 | sed -E 's/.*energy_after=([^ ]+).* iterations=([^ ]+).* stop=([^ ]+).* seconds=([^ ]+).*/'"$label,$sigma"',\1,\2,\3,\4/'
 }
-out=docs/scaling/fast_vs_exact.csv
+out=docs/scaling/fast_vs_exact_$sigma.csv
 mkdir -p docs/scaling
 {
-  echo "sum,energy,iterations,stop,seconds"
+  echo "sum,sigma,energy,iterations,stop,seconds"
   descend exact
   for q in "${nodes[@]}"; do descend "fast-nodes$q-leaf16" --fast --nodes "$q" --theta 0.9 --leaf 16 --rebuild 2; done
 } | tee "$work/out.csv"
