@@ -20,17 +20,7 @@ for n in ${sizes//,/ }; do
   "$build/src/sbn-table" dump "tables/$name.bin" > "$work/table.txt"
   table=$(python3 -c "import json; print(repr([t['energy'] for t in json.load(open('tables/manifest.json'))['tables'] if t['n'] == $n and not t.get('progressive')][0]))")
   for seed in ${seeds//,/ }; do
-    python3 - "$work/table.txt" "$work/start.txt" "$seed" "$sigma" <<'PY'
-import math, random, sys
-pts = [tuple(map(float, l.split())) for l in open(sys.argv[1])]
-rng = random.Random(int(sys.argv[3]))
-s = float(sys.argv[4]) * math.sqrt(4 * math.pi / len(pts))
-with open(sys.argv[2], "w") as f:
-    for p in pts:
-        q = [c + rng.gauss(0, s) for c in p]
-        r = math.sqrt(sum(c * c for c in q))
-        f.write("%.17g %.17g %.17g\n" % tuple(c / r for c in q))
-PY
+    python3 bench/jitter_points.py "$work/table.txt" "$work/start.txt" "$seed" "$sigma"
     line=$("$build/src/sbn-descend" "$work/start.txt" --iterations 20000 --stall 1e-13 2>&1 | tail -1)
     e=$(sed -E 's/.*energy_after=([^ ]+).*/\1/' <<<"$line")
     it=$(sed -E 's/.* iterations=([^ ]+).*/\1/' <<<"$line")

@@ -14,17 +14,7 @@ nodes=("$@")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$build/src/sbn-table" dump tables/sbn_4096.bin > "$work/table.txt"
-python3 - "$work/table.txt" "$work/start.txt" "$sigma" <<'PY'
-import math, random, sys
-pts = [tuple(map(float, l.split())) for l in open(sys.argv[1])]
-rng = random.Random(1)  # Mersenne Twister: the same stream on every Python
-s = float(sys.argv[3]) * math.sqrt(4 * math.pi / len(pts))
-with open(sys.argv[2], "w") as f:
-    for p in pts:
-        q = [c + rng.gauss(0, s) for c in p]
-        r = math.sqrt(sum(c * c for c in q))
-        f.write("%.17g %.17g %.17g\n" % tuple(c / r for c in q))
-PY
+python3 bench/jitter_points.py "$work/table.txt" "$work/start.txt" 1 "$sigma"
 descend() {  # descend LABEL ARGS...: prints LABEL,energy,iterations,stop,seconds
   local label=$1; shift
   "$build/src/sbn-descend" "$work/start.txt" --iterations 20000 --stall 1e-13 "$@" 2>&1 |
