@@ -33,6 +33,13 @@ if [ ! -x "$dir/usr/bin/apt-get" ]; then
   mv "$dir.partial" "$dir"
 fi
 cp /etc/resolv.conf "$dir/etc/resolv.conf"
+# The host's local certificate authorities (a proxy's, say): without them cargo and pip in
+# the chroot cannot reach their registries where the host can.
+if [ -d /usr/local/share/ca-certificates ]; then
+  mkdir -p "$dir/usr/local/share/ca-certificates"
+  cp -r /usr/local/share/ca-certificates/. "$dir/usr/local/share/ca-certificates/"
+  [ -x "$dir/usr/sbin/update-ca-certificates" ] && chroot "$dir" /usr/sbin/update-ca-certificates >/dev/null
+fi
 
 mounted=()
 cleanup() {
