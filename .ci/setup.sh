@@ -34,8 +34,13 @@ if ! command -v naga >/dev/null; then
     sudo=""; [ "$(id -u)" -ne 0 ] && sudo=sudo
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends cargo
   fi
-  echo "setup: installing naga-cli with cargo"
-  cargo install --locked naga-cli --version 30.0.1
+  # naga 30 needs rustc 1.87; Debian 13's is 1.85, where naga-cli 28 (rustc 1.82) is the newest
+  # that builds.
+  naga_version=30.0.1
+  rustc_minor=$(rustc --version | sed -E 's/^rustc 1\.([0-9]+).*/\1/')
+  [ "$rustc_minor" -lt 87 ] && naga_version=28.0.0
+  echo "setup: installing naga-cli $naga_version with cargo"
+  cargo install --locked naga-cli --version "$naga_version"
 fi
 [ "$mode" = deps ] && exit 0
 
