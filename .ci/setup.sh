@@ -8,7 +8,7 @@ mode=${1:-test}
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
-packages=(cmake ninja-build g++ pkg-config googletest libgtest-dev
+packages=(cmake ninja-build g++ pkg-config git googletest libgtest-dev
           mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
           glslang-tools glslang-dev spirv-tools libglm-dev nlohmann-json3-dev libssl-dev
           libtinygltf-dev libopenexr-dev libstb-dev libpng-dev libjpeg62-turbo-dev clang libclang-rt-dev

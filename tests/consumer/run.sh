@@ -90,7 +90,9 @@ case "$mode" in
     soname=$(readelf -d "$lib" | sed -n 's/.*SONAME.*\[\(.*\)\]/\1/p')
     [ "$soname" = "libsbn_table_loader.so.0.1" ] || { echo "run.sh: SONAME is '$soname'" >&2; exit 1; }
     c_consumer c-shared -DCMAKE_PREFIX_PATH="$(prefix)"
-    ldd "$work/c-shared/check_c" | grep -q "libsbn_table_loader.so.0.1 => $(prefix)" ||
+    # ldd's whole output first: with pipefail, grep -q stopping early can fail the pipe (SIGPIPE).
+    libs=$(ldd "$work/c-shared/check_c")
+    grep -q "libsbn_table_loader.so.0.1 => $(prefix)" <<<"$libs" ||
       { echo "run.sh: check_c does not load the installed shared loader" >&2; exit 1; }
     ;;
   pkg-config)
