@@ -216,6 +216,17 @@ bool bake_progressive_size(BakeRun& run, const SizeLog& log) {
   return true;
 }
 
+// Above fast_above a table is current only while the table its start refined is the one it
+// records (a re-baked parent would otherwise leave it unreproducible from the set).
+bool parent_unchanged(const BakeRun& run, uint32_t n) {
+  if (run.o.progressive || n <= run.o.settings.fast_above) return true;
+  auto self = run.tables.find({n, false}), parent = run.tables.find({refinement_parent(n), false});
+  if (self == run.tables.end() || parent == run.tables.end()) return false;
+  const nlohmann::json& p = self->second.tuning.value("parent", nlohmann::json());
+  return p.is_object() && p.value("energy", -1.0) == parent->second.table.energy &&
+         p.value("n", 0u) == parent->second.table.n;
+}
+
 // Returns false when the result was not written (not below spherical Fibonacci).
 bool bake_plain_size(BakeRun& run, const SizeLog& log) {
   const uint32_t n = log.n;
@@ -294,7 +305,7 @@ int bake(int argc, char** argv) {
   for (size_t idx = 0; idx < o.sizes.size(); ++idx) {
     const SizeLog log{idx + 1, o.sizes.size(), o.sizes[idx]};
     const bool added = std::count(o.parents_added.begin(), o.parents_added.end(), log.n) > 0;
-    if ((!o.force || added) && existing.current[{log.n, o.progressive}]) {
+    if ((!o.force || added) && existing.current[{log.n, o.progressive}] && parent_unchanged(run, log.n)) {
       std::fprintf(stderr, "[%zu/%zu] N=%u current, kept (%s)\n", log.index, log.count, log.n,
                    added ? "a start's parent: --force does not re-bake it" : "--force re-bakes");
       run.work_done += run.cost(log.n);

@@ -75,6 +75,25 @@ for spec in abc 0 4096..32 70000 32..64:0; do
 done
 "$bake" --sizes 32 --out /proc/no/such >/dev/null 2>"$dir/err"; [ $? -eq 2 ] || say "unwritable --out not exit 2"
 "$bake" --sizes 32 --bogus >/dev/null 2>&1; [ $? -eq 2 ] || say "unknown flag not exit 2"
+# Above 4096 a table is current only with the parent it records: the committed 8192 is kept,
+# and re-baked (stopped here after 10 s: the write is transactional) once its recorded
+# parent differs from the 2048 beside it.
+committed=$(dirname "$0")/../../tables
+cp -r "$committed" "$dir/big"
+"$bake" --sizes 8192 --out "$dir/big" 2>"$dir/logbig" || say "committed 8192: bake failed"
+grep -q "N=8192 current, kept" "$dir/logbig" || say "committed 8192 not kept: $(cat "$dir/logbig")"
+grep -q "N=2048 is added" "$dir/logbig" || say "the parent 2048 was not added"
+python3 - "$dir/big/manifest.json" <<'PY' || say "test set-up: no parent record to change"
+import json, sys
+m = json.load(open(sys.argv[1]))
+e = [t for t in m["tables"] if t["n"] == 8192][0]
+e["tuning"]["parent"]["energy"] *= 1 + 1e-12
+json.dump(m, open(sys.argv[1], "w"), indent=2)
+PY
+timeout 10 "$bake" --sizes 8192 --out "$dir/big" 2>"$dir/logbig2"
+grep -q "N=8192 current, kept" "$dir/logbig2" && say "8192 kept though its recorded parent differs"
+rm -rf "$dir/big"
+
 VK_DRIVER_FILES=/nonexistent/icd.json "$bake" --sizes 32 --out "$dir/nodev" >/dev/null 2>"$dir/err"; rc=$?
 [ $rc -eq 2 ] || say "no Vulkan driver: exit $rc"
 grep -q "mesa-vulkan-drivers" "$dir/err" || say "no Vulkan driver: message lacks the package: $(cat "$dir/err")"
