@@ -12,28 +12,35 @@
 namespace sbn {
 namespace {
 
-// Unordered k-nearest-neighbour pairs, sorted: for each point the k nearest by squared chord
-// (ties by index), found within a radius that doubles until it holds k others.
+double mean_spacing(size_t n) { return std::sqrt(4 * std::numbers::pi / double(n)); }
+
+// The m nearest others of point i by squared chord (ties by index) as d's first m entries,
+// found within a radius that doubles from 2 spacings until it holds m others.
+void nearest_others(const Points& p, const PointGrid& grid, size_t i, size_t m,
+                    std::vector<std::pair<double, uint32_t>>& d) {
+  for (double radius = 2 * mean_spacing(p.size());; radius *= 2) {
+    d.clear();
+    grid.for_each_within(p[i], radius, [&](uint32_t j) {
+      if (j == i) return;
+      glm::dvec3 v = p[i] - p[j];
+      d.push_back({glm::dot(v, v), j});
+    });
+    // Enough only if the m-th nearest lies inside the radius (nothing outside is closer).
+    if (d.size() >= m || radius > 4) break;
+  }
+  std::partial_sort(d.begin(), d.begin() + m, d.end());
+}
+
+// Unordered k-nearest-neighbour pairs, sorted: for each point the k nearest (nearest_others).
 std::vector<std::pair<uint32_t, uint32_t>> knn_pairs(const Points& p, uint32_t k) {
   const size_t n = p.size();
-  const double spacing = std::sqrt(4 * std::numbers::pi / double(n));
-  PointGrid grid(p, 2 * spacing);
+  PointGrid grid(p, 2 * mean_spacing(n));
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
   pairs.reserve(n * k);
   std::vector<std::pair<double, uint32_t>> d;
   const size_t m = std::min<size_t>(k, n - 1);
   for (size_t i = 0; i < n; ++i) {
-    for (double radius = 2 * spacing;; radius *= 2) {
-      d.clear();
-      grid.for_each_within(p[i], radius, [&](uint32_t j) {
-        if (j == i) return;
-        glm::dvec3 v = p[i] - p[j];
-        d.push_back({glm::dot(v, v), j});
-      });
-      // Enough only if the k-th nearest lies inside the radius (nothing outside is closer).
-      if (d.size() >= m || radius > 4) break;
-    }
-    std::partial_sort(d.begin(), d.begin() + m, d.end());
+    nearest_others(p, grid, i, m, d);
     for (size_t q = 0; q < m; ++q) pairs.push_back(std::minmax(uint32_t(i), d[q].second));
   }
   std::sort(pairs.begin(), pairs.end());
@@ -74,17 +81,12 @@ double antipodal_fraction_local(const Points& points) {
 OrderMixing order_mixing(const Points& points) {
   const size_t n = points.size();
   if (n < 4) throw std::invalid_argument("order_mixing: needs at least 4 points");
-  const double spacing = std::sqrt(4 * std::numbers::pi / double(n));
-  PointGrid grid(points, 2 * spacing);
+  PointGrid grid(points, 2 * mean_spacing(n));
   std::vector<uint32_t> nearest(n);
+  std::vector<std::pair<double, uint32_t>> d;
   for (size_t i = 0; i < n; ++i) {
-    double best = INFINITY;
-    for (double radius = 2 * spacing; !std::isfinite(best); radius *= 2)
-      grid.for_each_within(points[i], radius, [&](uint32_t j) {
-        glm::dvec3 d = points[i] - points[j];
-        double d2 = glm::dot(d, d);
-        if (j != i && (d2 < best || (d2 == best && j < nearest[i]))) best = d2, nearest[i] = j;
-      });
+    nearest_others(points, grid, i, 1, d);
+    nearest[i] = d[0].second;
   }
   // part(i) names the index class; count the points whose nearest neighbour is in another.
   auto split = [&](auto part, double& ratio) {
@@ -106,13 +108,13 @@ OrderMixing order_mixing(const Points& points) {
   return m;
 }
 
-StructureReport measure_structure_large(const Points& points, const Points& start) {
+StructureReport measure_structure_large(const Points& points, const Points& start, const OrderMixing& order) {
   StructureReport r;
   r.roughness = -1;
   r.roughness_judged = false;
   r.antipodal = antipodal_fraction_local(points);
   r.memory = neighbour_memory_local(points, start);
-  r.structured = order_mixing(points).z > kMaxOrderZ;
+  r.structured = order.z > kMaxOrderZ;
   r.verdict = r.structured ? "structured: the stored order follows position" : "structure-free";
   return r;
 }

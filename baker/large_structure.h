@@ -33,7 +33,8 @@ OrderMixing order_mixing(const Points& points);
 inline constexpr double kMaxOrderZ = 6;  // a random order exceeds it with probability ~1e-9
 
 // As measure_structure with the roughness not measured (roughness -1, not judged): the neighbour
-// memory against `start` is reported, and the order judged (order_mixing's z at most kMaxOrderZ).
-StructureReport measure_structure_large(const Points& points, const Points& start);
+// memory against `start` is reported, and the order judged: `order`, order_mixing(points), has z
+// at most kMaxOrderZ (computed once by the caller, which also records it).
+StructureReport measure_structure_large(const Points& points, const Points& start, const OrderMixing& order);
 
 }  // namespace sbn

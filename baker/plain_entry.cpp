@@ -81,7 +81,8 @@ nlohmann::json plain_tuning_json(const TuneResult& r, const Points& unit, Law la
   // the measure's last bits follow the heap layout (from the same points, N = 32's roughness
   // was 26.507 or 26.126 with other allocations before it), so the order is the bake's as it was.
   nlohmann::json tried = candidates_json(r);
-  StructureReport st = t.fast ? measure_structure_large(unit, r.start) : measure_structure(unit, r.start);
+  const OrderMixing order = t.fast ? order_mixing(unit) : OrderMixing{};
+  StructureReport st = t.fast ? measure_structure_large(unit, r.start, order) : measure_structure(unit, r.start);
   const Candidate& best = r.best;
   nlohmann::json tuning = {{"settings", t.settings},
                            {"start", best.start},
@@ -100,7 +101,7 @@ nlohmann::json plain_tuning_json(const TuneResult& r, const Points& unit, Law la
   if (t.fast) {
     tuning["fibonacci_energy_sum"] = "approximate";
     tuning["parent"] = {{"n", t.parent_n}, {"energy", t.parent_energy}};
-    tuning.update(large_set_figures(unit));
+    tuning.update(large_set_figures(unit, order));
   }
   return tuning;
 }

@@ -39,13 +39,13 @@ TEST(LargeStructure, VerdictFollowsTheOrder) {
   // the other half.
   Points sorted = start;
   std::sort(sorted.begin(), sorted.end(), [](const glm::dvec3& a, const glm::dvec3& b) { return a.z < b.z; });
-  StructureReport caps = measure_structure_large(sorted, start);
+  StructureReport caps = measure_structure_large(sorted, start, order_mixing(sorted));
   EXPECT_TRUE(caps.structured);
   EXPECT_LT(order_mixing(sorted).halves, 0.2);
   // The same points in a seeded shuffled order pass, and the memory is reported, not judged.
   Points shuffled = sorted;
   seeded_shuffle(shuffled, 3);
-  StructureReport mixed = measure_structure_large(shuffled, shuffled);
+  StructureReport mixed = measure_structure_large(shuffled, shuffled, order_mixing(shuffled));
   EXPECT_FALSE(mixed.structured);
   EXPECT_EQ(mixed.verdict, "structure-free");
   EXPECT_EQ(mixed.memory, 1.0);
