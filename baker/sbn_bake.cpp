@@ -222,9 +222,13 @@ bool parent_unchanged(const BakeRun& run, uint32_t n) {
   if (run.o.progressive || n <= run.o.settings.fast_above) return true;
   auto self = run.tables.find({n, false}), parent = run.tables.find({refinement_parent(n), false});
   if (self == run.tables.end() || parent == run.tables.end()) return false;
-  const nlohmann::json& p = self->second.tuning.value("parent", nlohmann::json());
-  return p.is_object() && p.value("energy", -1.0) == parent->second.table.energy &&
-         p.value("n", 0u) == parent->second.table.n;
+  // The manifest is input: a record of the wrong shape or type means "not current", not a throw.
+  const nlohmann::json& tuning = self->second.tuning;
+  if (!tuning.is_object() || !tuning.contains("parent") || !tuning["parent"].is_object()) return false;
+  const nlohmann::json& p = tuning["parent"];
+  auto energy = p.find("energy"), size = p.find("n");
+  return energy != p.end() && energy->is_number() && size != p.end() && size->is_number_unsigned() &&
+         energy->get<double>() == parent->second.table.energy && size->get<uint64_t>() == parent->second.table.n;
 }
 
 // Returns false when the result was not written (not below spherical Fibonacci).

@@ -92,6 +92,16 @@ json.dump(m, open(sys.argv[1], "w"), indent=2)
 PY
 timeout 10 "$bake" --sizes 8192 --out "$dir/big" 2>"$dir/logbig2"
 grep -q "N=8192 current, kept" "$dir/logbig2" && say "8192 kept though its recorded parent differs"
+# A parent record of the wrong type is input too: not current, no exception.
+python3 - "$dir/big/manifest.json" <<'PY' || say "test set-up: no parent record to change"
+import json, sys
+m = json.load(open(sys.argv[1]))
+[t for t in m["tables"] if t["n"] == 8192][0]["tuning"]["parent"]["energy"] = "x"
+json.dump(m, open(sys.argv[1], "w"), indent=2)
+PY
+timeout 10 "$bake" --sizes 8192 --out "$dir/big" 2>"$dir/logbig3"
+grep -q "N=8192 current, kept" "$dir/logbig3" && say "8192 kept with a parent energy that is not a number"
+grep -qi "exception\|type_error" "$dir/logbig3" && say "a parent record of the wrong type threw: $(tail -2 "$dir/logbig3")"
 rm -rf "$dir/big"
 
 VK_DRIVER_FILES=/nonexistent/icd.json "$bake" --sizes 32 --out "$dir/nodev" >/dev/null 2>"$dir/err"; rc=$?
