@@ -4,7 +4,10 @@
 #include <cstring>
 #include <stdexcept>
 
+#include <filesystem>
+
 #include "progressive_bake.h"
+#include "public_starts.h"
 #include "refined_start.h"
 #include "size_spec.h"
 
@@ -20,7 +23,7 @@ std::string shell_word(const std::string& word) {
 }
 
 std::set<std::string> bake_option_names() {
-  return {"sizes", "out", "law", "iterations", "candidates", "seed", "descent-iterations"};
+  return {"sizes", "out", "law", "iterations", "candidates", "seed", "descent-iterations", "hops", "starts"};
 }
 
 std::set<std::string> bake_flag_names() { return {"help", "force", "progressive"}; }
@@ -45,6 +48,9 @@ std::string setting_flags(const Args& args, const TuneSettings& settings, bool p
   if (args.has("seed")) flags += " --seed " + std::to_string(settings.seed);
   if (args.has("descent-iterations"))
     flags += " --descent-iterations " + std::to_string(settings.descent.max_iterations);
+  if (args.has("hops")) flags += " --hops " + std::to_string(*settings.hops);
+  // The default directory is left out: the command would differ between checkouts.
+  if (args.has("starts")) flags += " --starts " + shell_word(args.get("starts", ""));
   if (progressive) flags += " --progressive";
   return flags;
 }
@@ -72,10 +78,18 @@ BakeOptions parse_bake_options(const Args& args) {
   s.steps_per_start = uint32_t(args.integer("candidates", s.steps_per_start, 1, 64));
   s.seed = args.integer("seed", s.seed, 0, UINT64_MAX);
   s.descent.max_iterations = uint32_t(args.integer("descent-iterations", s.descent.max_iterations, 1, 1000000));
+  if (args.has("hops")) s.hops = uint32_t(args.integer("hops", 0, 0, 100000));
+  o.starts_dir = args.get("starts", default_public_starts_dir());
+  if (o.starts_dir == "none")
+    o.starts_dir.clear();
+  else if (!std::filesystem::is_directory(o.starts_dir) && args.has("starts"))
+    throw UsageError("--starts: '" + o.starts_dir + "' is not a directory ('none' bakes without published starts)");
   o.force = args.has("force");
   o.progressive = args.has("progressive");
   if (o.progressive && (args.has("law") || args.has("iterations") || args.has("candidates")))
     throw UsageError("--progressive uses no dynamics: --law, --iterations and --candidates do not apply");
+  if (o.progressive && (args.has("hops") || args.has("starts")))
+    throw UsageError("--progressive builds its own order: --hops and --starts do not apply");
   o.progressive_options = default_progressive_options();
   o.progressive_options.seed = s.seed;
   if (args.has("descent-iterations")) o.progressive_options.descent.max_iterations = s.descent.max_iterations;

@@ -21,6 +21,8 @@ struct BakeOptions {
   bool force = false;
   bool progressive = false;
   TuneSettings settings;
+  // Where the published starts are read (public_starts.h); empty: none.
+  std::string starts_dir;
   ProgressiveOptions progressive_options;
   // The flags that change the result (" --law cosine ..."); they go into every regenerating
   // command.

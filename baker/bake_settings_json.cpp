@@ -2,10 +2,12 @@
 
 #include <algorithm>
 
+#include "basin_hops.h"
+
 namespace sbn {
 
 nlohmann::json plain_settings_json(const TuneSettings& settings, uint32_t n, const std::string& device,
-                                   const std::string& tool_version) {
+                                   const std::string& tool_version, const PublicStart* published) {
   nlohmann::json j = {{"law", law_name(settings.law)},
                       {"max_iterations", settings.max_iterations},
                       {"tolerance", settings.tolerance},
@@ -22,6 +24,25 @@ nlohmann::json plain_settings_json(const TuneSettings& settings, uint32_t n, con
                       {"tool_version", tool_version}};
   // Above fast_above the descent runs on the near-linear sum: its settings are part of those
   // sizes' settings (the smaller sizes keep the settings they were baked with).
+  // Added only where they apply, so tables baked before either existed keep their settings.
+  const DescentSettings& converged = settings.converged_descent;
+  const nlohmann::json converged_json = {{"method", "lbfgs-double"},
+                                         {"max_iterations", converged.max_iterations},
+                                         {"energy_stall", converged.energy_stall},
+                                         {"memory", converged.memory}};
+  if (published)
+    j["published_start"] = {{"name", published->name},
+                            {"file", published->file},
+                            {"sha256", published->sha256},
+                            {"order", "seeded shuffle"},
+                            {"descent", n > settings.fast_above ? nlohmann::json("fast_descent") : converged_json}};
+  if (hops_at(settings, n) > 0) {
+    j["basin_hops"] = {{"steps", hops_at(settings, n)},
+                       {"sigma_spacings", settings.hop_sigma},
+                       {"seed_offset", settings.hop_seed_offset},
+                       {"descent", converged_json}};
+    if (hop_chains(n) > 1) j["basin_hops"]["chains"] = hop_chains(n);
+  }
   if (n > settings.fast_above)
     j["fast_descent"] = {{"above", settings.fast_above},
                          {"nodes", settings.fast_sum.nodes},

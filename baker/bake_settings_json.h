@@ -5,14 +5,16 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "public_starts.h"
 #include "simulation/progressive_build.h"
 #include "tuner.h"
 
 namespace sbn {
 
-// A plain table of size n, baked with `settings` on the device named `device`.
+// A plain table of size n, baked with `settings` on the device named `device`; `published`:
+// the size's published start, if it has one.
 nlohmann::json plain_settings_json(const TuneSettings& settings, uint32_t n, const std::string& device,
-                                   const std::string& tool_version);
+                                   const std::string& tool_version, const PublicStart* published = nullptr);
 
 // A progressive table (no device: the descent runs on the CPU).
 nlohmann::json progressive_settings_json(const ProgressiveOptions& options, const std::string& tool_version);

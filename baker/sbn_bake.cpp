@@ -13,12 +13,14 @@
 #include "bake_log.h"
 #include "bake_options.h"
 #include "bake_settings_json.h"
+#include "basin_hops.h"
 #include "cli/args.h"
 #include "cli/device_options.h"
 #include "metrics/energy.h"
 #include "plain_entry.h"
 #include "progressive_bake.h"
 #include "progressive_entry.h"
+#include "public_starts.h"
 #include "refined_start.h"
 #include "sets/basic_sets.h"
 #include "tables/manifest.h"
@@ -38,7 +40,8 @@ std::string help() {
          "\n"
          "Bakes one spherical blue noise point set per size into DIR (default tables/). Each size:\n"
          "seeded random starts (structure-free), the paper's dynamics with qs tuned per size, then a\n"
-         "double-precision descent of eq. 4 to a local minimum; the lowest energy is kept. Writes\n"
+         "double-precision descent of eq. 4 to a local minimum, a published set as one more start\n"
+         "where the size has one, then basin hops from the lowest; the lowest energy is kept. Writes\n"
          "sbn_NNNN.h (C/C++ and GLSL), sbn_NNNN.bin, sbn_tables.h and\n"
          "manifest.json. Sizes whose files already match the manifest and these settings are\n"
          "kept unless --force. Each write replaces the whole set in one atomic step; a second\n"
@@ -58,6 +61,10 @@ std::string help() {
          "  --descent-iterations K  L-BFGS iteration limit of the eq. 4 descent (default 3000;\n"
          "                       with --progressive 300 per descent)\n"
          "  --seed S             seed of the first random start (default 1; more starts use S+1, ...)\n"
+         "  --hops K             basin hops per chain, sizes up to 4096 (default: 40 in each of 4\n"
+         "                       chains up to N = 512, 8 at 1024, 3 at 2048, 1 above; 0 for none)\n"
+         "  --starts DIR         published starting sets womersley_meNNNNN.txt (default: the source\n"
+         "                       tree's baker/starts; 'none' for none): one more candidate per size\n"
          "  --force              re-bake sizes that are already current\n"
          "  --progressive        bake progressive tables instead (sbn_progressive_NNNN): every prefix\n"
          "                       of the first K points, K = 1..N, is a good K-point set\n"
@@ -161,17 +168,25 @@ struct BakeRun {
   const Device& device;
   std::string dir;
   std::map<Key, TableSetEntry> tables;
+  std::map<uint32_t, PublicStart> published;  // the published starts of the sizes that have one
   Clock::time_point t0 = Clock::now();
   double work_total = 0, work_done = 0;
 
-  // Cost model for the time-left estimate: the all-pairs work, plus a fixed cost per size
-  // (pipeline creation and shader compilation) worth about 450^2 pairs.
-  // Above fast_above the sum is near-linear: about 3000 N log2 N pair-equivalents per size.
+  // Cost model for the time-left estimate: the all-pairs work of the starts and of each hop
+  // (a hop's descent to convergence costs about two starts), plus a fixed cost per size
+  // (pipeline creation and shader compilation) worth about 450^2 pairs. Above fast_above the
+  // sum is near-linear: about 40 N log2 N pair-equivalents per size (the 16384 bake took a
+  // sixth of the 4096 one).
   double cost(uint32_t n) const {
-    return n > o.settings.fast_above ? 3000.0 * n * std::log2(double(n)) : double(n) * n + 2e5;
+    if (n > o.settings.fast_above) return 40.0 * n * std::log2(double(n));
+    return double(n) * n * (1 + 2.0 * hop_chains(n) * hops_at(o.settings, n)) + 2e5;
+  }
+  const PublicStart* published_start(uint32_t n) const {
+    auto it = published.find(n);
+    return it == published.end() ? nullptr : &it->second;
   }
   nlohmann::json plain_settings(uint32_t n) const {
-    return plain_settings_json(o.settings, n, device.name(), kVersion);
+    return plain_settings_json(o.settings, n, device.name(), kVersion, published_start(n));
   }
   std::string command(uint32_t n) const {
     return "sbn-bake --sizes " + std::to_string(n) + " --out " + o.out_arg + o.setting_flags;
@@ -186,6 +201,20 @@ struct BakeRun {
                      "spherical blue noise"});
   }
 };
+
+// The published starts of the sizes asked for (read before any work: a damaged file is an error).
+std::map<uint32_t, PublicStart> published_starts(const BakeOptions& o) {
+  std::map<uint32_t, PublicStart> found;
+  if (o.progressive || o.starts_dir.empty()) return found;
+  for (uint32_t n : o.sizes) {
+    try {
+      if (auto p = find_public_start(o.starts_dir, n)) found.emplace(n, std::move(*p));
+    } catch (const std::runtime_error& e) {
+      throw UsageError(std::string("--starts: ") + e.what());
+    }
+  }
+  return found;
+}
 
 // Returns false when the result was not written (not below spherical Fibonacci).
 bool bake_progressive_size(BakeRun& run, const SizeLog& log) {
@@ -250,7 +279,13 @@ bool bake_plain_size(BakeRun& run, const SizeLog& log) {
     for (size_t i = 0; i + 2 < parent_table->xyz.size(); i += 3)
       parent.push_back(glm::dvec3(parent_table->xyz[i], parent_table->xyz[i + 1], parent_table->xyz[i + 2]));
   }
-  TuneResult r = tune_size(run.device, n, settings, progress, fast ? &parent : nullptr);
+  TuneInputs inputs;
+  if (fast) inputs.parent = &parent;
+  if (const PublicStart* p = run.published_start(n)) {
+    inputs.published = &p->points;
+    inputs.published_name = p->name;
+  }
+  TuneResult r = tune_size(run.device, n, settings, progress, inputs);
   // At the fast sizes Fibonacci's energy comes from the approximate sum (its ratio to the
   // optimum is ~1% above the tables', far beyond the sum's error); the table's is exact.
   double fib = fast ? energy_fast(fibonacci_points(n), settings.fast_sum) : energy(fibonacci_points(n));
@@ -295,9 +330,11 @@ int bake(int argc, char** argv) {
     std::fprintf(stderr, "sbn-bake: N=%u is added: the start of N=%u refines it (kept if current, even with --force)\n",
                  p, 4 * p);
 
+  std::map<uint32_t, PublicStart> published = published_starts(o);  // bad input costs no time
   DeviceSession session = open_device(args);
   OutputDirectory out = open_output_directory(o.out);
   BakeRun run{o, *session.device, out.path};
+  run.published = std::move(published);
   const nlohmann::json progressive_settings = progressive_settings_json(o.progressive_options, kVersion);
   ExistingTables existing = read_existing_tables(run.dir, o, [&](const ManifestEntry& e) {
     return e.progressive ? progressive_settings : run.plain_settings(e.n);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "basin_hops.h"
 #include "metrics/energy.h"
 #include "refined_start.h"
 #include "sets/basic_sets.h"
@@ -13,6 +14,10 @@
 #include "simulation/run_to_plateau.h"
 
 namespace sbn {
+
+uint32_t hops_at(const TuneSettings& settings, uint32_t n) {
+  return n > settings.fast_above ? 0 : settings.hops.value_or(basin_hops(n));
+}
 
 uint32_t random_starts(uint32_t n) {
   if (n <= 256) return 8;
@@ -24,18 +29,82 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// A finished candidate: reported, and kept with its descended points and start if it is the
-// lowest so far. The candidate keeps its record, not its points.
+// A finished candidate: reported, and kept with its descended points (and start, unless it is
+// a hop) if it is the lowest so far. The candidate keeps its record, not its points.
 template <class Progress>
-void keep_if_lowest(TuneResult& result, Candidate& c, const Points& start, const Progress& progress) {
+bool keep_if_lowest(TuneResult& result, Candidate& c, const Points* start, const Progress& progress) {
   Points final_points = std::move(c.descent.points);
   c.descent.points.clear();
   progress(c);
-  if (c.energy < result.best.energy) {
-    result.best = c;
-    result.points = std::move(final_points);
-    result.start = start;
+  if (!(c.energy < result.best.energy)) return false;
+  result.best = c;
+  result.points = std::move(final_points);
+  if (start) result.start = *start;
+  return true;
+}
+
+// A candidate with no stage 1: the exact descent from `start`.
+Candidate descended_candidate(const std::string& name, const Points& start, const DescentSettings& d) {
+  Candidate c;
+  c.start = name;
+  c.stop = "skipped";
+  c.descent = descend_energy(start, d);
+  c.descended = true;
+  c.dynamics_energy = c.descent.energy_before;
+  c.energy = c.descent.energy_after;
+  return c;
+}
+
+// A descended candidate with its points and start: where a chain of hops may begin.
+struct Minimum {
+  Candidate candidate;
+  Points points, start;
+};
+
+// The published set, in a seeded shuffled order (its own order follows its construction).
+void try_published(TuneResult& result, const TuneSettings& s, const TuneInputs& in, std::vector<Minimum>& minima,
+                   const std::function<void(const Candidate&)>& progress) {
+  Points start = *in.published;
+  seeded_shuffle(start, s.seed);
+  Candidate c = descended_candidate(in.published_name, start, s.converged_descent);
+  c.published = true;
+  minima.push_back({c, c.descent.points, start});
+  keep_if_lowest(result, c, &start, progress);
+  result.tried.push_back(c);
+}
+
+// Stage 3: chains of hops, each from one of the lowest minima found (the lowest first); a hop
+// perturbs its chain's lowest minimum so far and descends it to convergence. Chain c, hop h
+// uses seed seed + hop_seed_offset + 1000 c + h.
+void basin_hop(TuneResult& result, uint32_t n, const TuneSettings& s, std::vector<Minimum> minima,
+               const std::function<void(const Candidate&)>& progress) {
+  auto t0 = Clock::now();
+  result.origin = result.best;
+  result.hops.energy_before = result.best.energy;
+  std::stable_sort(minima.begin(), minima.end(),
+                   [](const Minimum& a, const Minimum& b) { return a.candidate.energy < b.candidate.energy; });
+  const size_t chains = std::min<size_t>(hop_chains(n), minima.size());
+  for (size_t chain = 0; chain < chains && hops_at(s, n) > 0; ++chain) {
+    Minimum here = minima[chain];
+    for (uint32_t h = 0; h < hops_at(s, n); ++h) {
+      Points start = jittered(here.points, s.hop_sigma, s.seed + s.hop_seed_offset + 1000 * chain + h);
+      Candidate c = descended_candidate("hop:" + std::to_string(h + 1), start, s.converged_descent);
+      if (chains > 1) c.start = "hop:" + std::to_string(chain + 1) + "." + std::to_string(h + 1);
+      c.qs = here.candidate.qs;
+      ++result.hops.steps;
+      if (c.energy < here.candidate.energy) {
+        here.candidate.energy = c.energy;
+        here.points = c.descent.points;
+      }
+      // A hop's start is the minimum it perturbs: the chain's origin stays the recorded start.
+      if (keep_if_lowest(result, c, &minima[chain].start, progress)) {
+        ++result.hops.accepted;
+        result.origin = minima[chain].candidate;
+      }
+      result.tried.push_back(c);
+    }
   }
+  result.hops.seconds = since(t0);
 }
 
 // Stage 1: the paper's dynamics from one start, until converged, plateau or the limit.
@@ -58,14 +127,15 @@ Candidate run_dynamics(const Device& device, const TuneSettings& s, const std::s
   c.seconds = since(t0);
   return c;
 }
-// Above fast_above: one candidate, the parent refined and descended on the near-linear sum;
-// its points and start come back in one seeded shuffled order.
-void tune_refined(TuneResult& result, uint32_t n, const TuneSettings& s, const Points& parent,
-                  const std::function<void(const Candidate&)>& progress) {
+// Above fast_above: the descent on the near-linear sum from `start`, the result and `start`
+// in one seeded shuffled order (one permutation for both, so the neighbour memory against the
+// start still compares the same points).
+void tune_fast(TuneResult& result, const TuneSettings& s, const std::string& name, Points start,
+               const std::function<void(const Candidate&)>& progress, bool published = false) {
   Candidate c;
-  c.start = "refined:" + std::to_string(parent.size());
+  c.start = name;
+  c.published = published;
   c.stop = "skipped";
-  Points start = refine_by_four(parent, n);
   FastDescentSettings fs;
   fs.descent = s.descent;
   fs.descent.max_iterations = std::min(s.descent.max_iterations, s.fast_iterations);
@@ -78,28 +148,29 @@ void tune_refined(TuneResult& result, uint32_t n, const TuneSettings& s, const P
   c.dynamics_energy = d.energy_before;
   c.energy = d.approx_energy_after;
   c.descent = d;
-  // One permutation for both, so the neighbour memory against the start still compares
-  // the same points.
   seeded_shuffle(start, s.seed);
   seeded_shuffle(c.descent.points, s.seed);
-  keep_if_lowest(result, c, start, progress);
+  keep_if_lowest(result, c, &start, progress);
   result.tried.push_back(c);
+  result.origin = result.best;
 }
 
 }  // namespace
 
 TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
-                     const std::function<void(const Candidate&)>& progress, const Points* parent) {
+                     const std::function<void(const Candidate&)>& progress, const TuneInputs& in) {
   auto t0 = Clock::now();
   TuneResult result;
   result.best.energy = INFINITY;
   double best_qs = default_qs(n, s.law);
   if (n > s.fast_above) {
-    if (!parent) throw std::invalid_argument("tune_size: N=" + std::to_string(n) + " needs the table it refines");
-    tune_refined(result, n, s, *parent, progress);
+    if (!in.parent) throw std::invalid_argument("tune_size: N=" + std::to_string(n) + " needs the table it refines");
+    tune_fast(result, s, "refined:" + std::to_string(in.parent->size()), refine_by_four(*in.parent, n), progress);
+    if (in.published) tune_fast(result, s, in.published_name, *in.published, progress, true);
     result.seconds = since(t0);
     return result;
   }
+  std::vector<Minimum> minima;
   for (uint32_t k = 0; k < random_starts(n); ++k) {
     std::string name = "random:" + std::to_string(s.seed + k);
     Points start = random_points(n, s.seed + k);
@@ -145,9 +216,12 @@ TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
     c.descent = descend_energy(sets[b], s.descent);
     c.descended = true;
     c.energy = c.descent.energy_after;
-    keep_if_lowest(result, c, start, progress);
+    minima.push_back({c, c.descent.points, start});
+    keep_if_lowest(result, c, &start, progress);
     result.tried.insert(result.tried.end(), cands.begin(), cands.end());
   }
+  if (in.published) try_published(result, s, in, minima, progress);
+  basin_hop(result, n, s, std::move(minima), progress);
   result.seconds = since(t0);
   return result;
 }

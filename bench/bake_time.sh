@@ -22,7 +22,7 @@ for t in sorted(m["tables"], key=lambda t: t["n"]):
     tu = t["tuning"]
     dyn = sum(c["seconds"] for c in tu["candidates"])
     des = sum(c.get("descent", {}).get("seconds", 0) for c in tu["candidates"])
-    rows.append(f"{t['n']},{tu['seconds']},{dyn:.3f},{des:.3f},{tu['stages'][1]['iterations']},{t['energy']:.9e}")
+    rows.append(f"{t['n']},{tu['seconds']},{dyn:.3f},{des:.3f},{next(s['iterations'] for s in tu['stages'] if s['stage'] == 'eq4-descent')},{t['energy']:.9e}")
 rows.append(f"total,{end - start:.1f},,,,")
 rows.append(f"# load average before {sys.argv[4]}, after {sys.argv[5]}; device {m['tables'][0]['tuning']['settings']['device']}")
 open(sys.argv[6], "w").write("\n".join(rows) + "\n")

@@ -28,29 +28,34 @@ def main():
         manifest = json.load(f)
     pol = polished(sys.argv[2] if len(sys.argv) > 2 else "docs/local-minimum.csv")
     print("| N | qs | energy | spherical Fibonacci | paper's SBN (qs) | ratio to optimum | ratio to polished | "
-          "start | dynamics iterations | descent iterations | structure (roughness, memory) | seconds |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+          "start | dynamics iterations | descent iterations | hops accepted | structure (roughness, memory) | seconds |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     # The plain tables; a progressive one (docs/progressive.md) has its own report in its tuning.
     for t in sorted((t for t in manifest["tables"] if not t.get("progressive")), key=lambda t: t["n"]):
         n, tuning = t["n"], t.get("tuning", {})
         paper = PAPER.get(n)
         paper_cell = f"{paper[0]:.4g} ({paper[1]})" if paper else "-"
-        stages = tuning.get("stages", [{}, {}])
+        stages = {s.get("stage"): s for s in tuning.get("stages", [])}
         st = tuning.get("structure", {})
         ratio = f"{t['energy'] / pol[n]:.9f}" if n in pol else "-"
-        if len(stages) == 1:  # above 4096: no dynamics; the order is judged (docs/scaling.md)
-            dynamics, descent = "-", stages[0].get("iterations", "?")
-            c, o = tuning.get("crystal", {}), tuning.get("order_mixing", {})
-            structure = (f"{c.get('defects', '?')} defects, order z {o.get('z', float('nan')):.2f}, "
+        dynamics = stages.get("paper-dynamics", {}).get("iterations", "-")
+        descent = stages.get("eq4-descent", {}).get("iterations", "?")
+        hops = stages.get("basin-hopping")
+        hops_cell = f"{hops['accepted']} of {hops['steps']}" if hops else "-"
+        c, o = tuning.get("crystal", {}), tuning.get("order_mixing", {})
+        if not st.get("memory_judged", True):  # the stored order is judged (docs/baking.md)
+            judged = "" if st.get("roughness_judged") else " (not judged)"
+            rough = f"{st['spectral_roughness']:.3f}{judged}, " if n <= 4096 else ""
+            structure = (f"{rough}{c.get('defects', '?')} defects, order z {o.get('z', float('nan')):.2f}, "
                          f"memory {st.get('neighbour_memory', float('nan')):.3f} (not judged): {st.get('verdict', '?')}")
         else:
-            dynamics, descent = stages[0].get("iterations", "?"), stages[1].get("iterations", "?")
             judged = "" if st.get("roughness_judged") else " (not judged)"
             structure = (f"{st.get('spectral_roughness', float('nan')):.3f}{judged}, "
-                         f"{st.get('neighbour_memory', float('nan')):.3f}: {st.get('verdict', '?')}")
+                         f"{st.get('neighbour_memory', float('nan')):.3f}, {c.get('defects', '?')} defects: "
+                         f"{st.get('verdict', '?')}")
         print(f"| {n} | {t['qs']:.4g} | {t['energy']:.7e} | {tuning.get('fibonacci_energy', float('nan')):.6e} | "
               f"{paper_cell} | {t['energy_ratio_to_optimum']:.5f} | {ratio} | {tuning.get('start', '?')} | "
-              f"{dynamics} | {descent} | {structure} | {tuning.get('seconds', '?')} |")
+              f"{dynamics} | {descent} | {hops_cell} | {structure} | {tuning.get('seconds', '?')} |")
 
 
 if __name__ == "__main__":

@@ -9,11 +9,13 @@
 #include "metrics/energy.h"
 #include "metrics/prefix_energy.h"
 #include "metrics/structure.h"
+#include "public_starts.h"
 #include "sets/basic_sets.h"
 #include "simulation/energy_descent.h"
 #include "sphere_delaunay.h"
 #include "tables/manifest.h"
 #include "tables/table_loader.h"
+#include "tuner.h"
 #include "util/conjectured_optimum.h"
 
 namespace sbn {
@@ -62,13 +64,17 @@ TEST(CommittedTables, EveryTableIsStructureFree) {
     EXPECT_FALSE(s.at("structured").get<bool>()) << e.name << ": " << s.at("verdict");
     Points p = points_of(e);
     const std::string start = e.tuning.at("start").get<std::string>();
-    if (start.rfind("refined:", 0) == 0) {
-      // Above 4096: a refined smaller table, kept close by design; the stored order is judged
-      // (recomputed here), and the crystal figures recorded are those of the stored floats.
-      EXPECT_GT(e.n, 4096u) << e.name;
+    // Every table records its crystal figures, those of the stored floats.
+    CrystalFigures c = crystal_figures(p.size(), delaunay_edges(sphere_delaunay(p)));
+    EXPECT_EQ(e.tuning.at("crystal").at("defects").get<uint32_t>(), c.defects) << e.name;
+    if (start.rfind("refined:", 0) == 0 || start.rfind("womersley:", 0) == 0) {
+      // Above 4096 a refined smaller table, or a published set: the set stays close to its
+      // start by design, so the stored order (a seeded shuffle) is judged, recomputed here.
+      EXPECT_TRUE(e.n > 4096 || start[0] == 'w') << e.name;
       EXPECT_LE(order_mixing(p).z, kMaxOrderZ) << e.name;
-      CrystalFigures c = crystal_figures(p.size(), delaunay_edges(sphere_delaunay(p)));
-      EXPECT_EQ(e.tuning.at("crystal").at("defects").get<uint32_t>(), c.defects) << e.name;
+      if (p.size() >= kMinRoughnessN && p.size() <= 2048) {
+        EXPECT_LE(spectral_roughness(p), kMaxSpectralRoughness) << e.name;
+      }
       continue;
     }
     EXPECT_EQ(start.rfind("random:", 0), 0u) << e.name << ": not a random start";
@@ -80,6 +86,25 @@ TEST(CommittedTables, EveryTableIsStructureFree) {
       EXPECT_LE(spectral_roughness(p), kMaxSpectralRoughness) << e.name;
     }
   }
+}
+
+TEST(CommittedTables, SmallTablesAreAtOrBelowThePolishedPublishedSets) {
+  // The published minimal-energy sets (baker/starts/), descended on eq. 4 to convergence, are
+  // anchors every table must meet; the sizes whose polish takes about a second or less here
+  // (every size is in docs/best-known.md, bench/best_known.sh).
+  Manifest m = read_manifest(kDir + "/manifest.json");
+  int checked = 0;
+  for (const auto& e : m.tables) {
+    if (e.n > 512 || e.progressive) continue;
+    auto published = find_public_start(default_public_starts_dir(), e.n);
+    ASSERT_TRUE(published) << e.name << ": baker/starts has no published set";
+    DescentResult r = descend_energy(published->points, TuneSettings{}.converged_descent);
+    // The table is stored as float32: rounding a minimum raised its energy by up to 1.2e-10
+    // here (N = 256), so "at" means within 1e-9.
+    EXPECT_LE(energy(points_of(e)), r.energy_after * (1 + 1e-9)) << e.name;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5);  // 32 ... 512
 }
 
 TEST(CommittedTables, LargeTablesReachTheTargetRatioExactly) {

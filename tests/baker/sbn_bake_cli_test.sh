@@ -75,6 +75,21 @@ for spec in abc 0 4096..32 70000 32..64:0; do
 done
 "$bake" --sizes 32 --out /proc/no/such >/dev/null 2>"$dir/err"; [ $? -eq 2 ] || say "unwritable --out not exit 2"
 "$bake" --sizes 32 --bogus >/dev/null 2>&1; [ $? -eq 2 ] || say "unknown flag not exit 2"
+# Published starts and hops: bad values are refused before any work; a damaged start file
+# is an error naming it, not a silent bake without it; the checksum is in the settings.
+"$bake" --sizes 32 --hops -1 --out "$dir/bad" >/dev/null 2>&1; [ $? -eq 2 ] || say "--hops -1 not exit 2"
+"$bake" --sizes 32 --starts "$dir/no/such" --out "$dir/bad" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && [ "$(wc -l <"$dir/err")" -eq 1 ] || say "--starts missing dir: exit $rc, $(cat "$dir/err")"
+"$bake" --progressive --sizes 64 --hops 2 --out "$dir/bad" >/dev/null 2>&1; [ $? -eq 2 ] || say "--progressive --hops not exit 2"
+mkdir -p "$dir/starts"
+printf '0 0 1\n0 1 0\n' > "$dir/starts/womersley_me00024.txt"
+"$bake" --sizes 24 --starts "$dir/starts" --out "$dir/bad" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "womersley_me00024.txt has 2 points" "$dir/err" || say "damaged start: exit $rc, $(cat "$dir/err")"
+[ -e "$dir/bad" ] && say "a damaged start created the output directory"
+"$bake" --sizes 24 --starts none --hops 1 --out "$dir/nostart" 2>/dev/null || say "--starts none failed"
+grep -q '"published_start"' "$dir/nostart/manifest.json" && say "--starts none recorded a published start"
+grep -q '"basin_hops"' "$dir/nostart/manifest.json" || say "the hops are not in the settings"
+grep -qF -- "--hops 1" "$dir/nostart/sbn_0024.h" || say "--hops is not in the regenerating command"
 # Above 4096 a table is current only with the parent it records: the committed 8192 is kept,
 # and re-baked (stopped here after 10 s: the write is transactional) once its recorded
 # parent differs from the 2048 beside it.
