@@ -74,7 +74,7 @@ int run(int argc, char** argv) {
     fs.rebuild_spacings = args.number("rebuild", fs.rebuild_spacings, 1e-3, 1e3);
     sbn::FastDescentResult fr = sbn::descend_energy_fast(pts, fs);
     char line[160];
-    std::snprintf(line, sizeof line, " builds=%u approx_energy_after=%.9e exact_check_seconds=%.2f", fr.builds,
+    std::snprintf(line, sizeof line, " builds=%u approx_energy_after=%.12e exact_check_seconds=%.2f", fr.builds,
                   fr.approx_energy_after, fr.exact_check_seconds);
     extra = line;
     r = std::move(fr);
@@ -85,7 +85,7 @@ int run(int argc, char** argv) {
   if (args.has("out")) sbn::write_point_file(args.get("out", ""), r.points);
   double drop = (r.energy_before - r.energy_after) / r.energy_before;
   std::printf(
-      "N=%zu energy_before=%.9e energy_after=%.9e relative_drop=%.3e iterations=%u evaluations=%u "
+      "N=%zu energy_before=%.12e energy_after=%.12e relative_drop=%.3e iterations=%u evaluations=%u "
       "stop=%s gradient_rms=%.3e seconds=%.2f%s\n",
       pts.size(), r.energy_before, r.energy_after, drop, r.iterations, r.evaluations, r.stop.c_str(), r.gradient_rms,
       r.seconds, extra.c_str());

@@ -390,16 +390,18 @@ double FastChordSum::interact(const std::vector<double>& x, const std::vector<do
     const int ch = task % kChunks;
     if (task < kChunks) {
       double *gx = &gbuf[size_t(ch) * 3 * n], *gy = gx + n, *gz = gy + n;
-      double s = 0;
+      // Compensated: a chunk adds thousands of small cell-pair sums into one of ~1e6. Plain
+      // adds put up to ~20 ulps of noise on F = 2 - S / N^2 (the exact sum: ~1), which
+      // near the minimum (E^2 ~ 3e-6 at N = 4096) hides the decrease the line search must see.
+      double s = 0, comp = 0;
       for (size_t e = near_cut_[ch]; e < near_cut_[ch + 1]; ++e) {
         const Cell &A = cells_[near_[e].first], &B = cells_[near_[e].second];
-        s += direct(x.data(), y.data(), z.data(), A.begin, A.end, B.begin, B.end, gx, gy, gz);
+        kahan_add(s, comp, direct(x.data(), y.data(), z.data(), A.begin, A.end, B.begin, B.end, gx, gy, gz));
       }
       sums[task] = s;
     } else {
       double* phi = &phibuf[size_t(ch) * nc * q2];
-      double s = 0;
-      std::vector<double> row(q2);
+      double s = 0, comp = 0;
       for (size_t e = far_cut_[ch]; e < far_cut_[ch + 1]; ++e) {
         const int a = far_[e].first, b = far_[e].second;
         const double* K = &blocks_[e * size_t(q2) * q2];
@@ -415,7 +417,7 @@ double FastChordSum::interact(const std::vector<double>& x, const std::vector<do
             pb[l] += row[l] * wk;
           }
           pa[k] += acc;
-          s += wk * acc;
+          kahan_add(s, comp, wk * acc);
         }
       }
       sums[task] = s;

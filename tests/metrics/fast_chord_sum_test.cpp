@@ -58,6 +58,38 @@ TEST(FastChordSum, ErrorFallsWithTheNodeCount) {
   EXPECT_LT(fine.sum, coarse.sum);
 }
 
+// sum_ij |x_i - x_j| over ordered pairs in long double: a reference for double sums.
+long double reference_sum(const Soa& p) {
+  long double s = 0;
+  for (size_t i = 0; i < p.x.size(); ++i) {
+    long double row = 0;
+    for (size_t j = i + 1; j < p.x.size(); ++j) {
+      long double dx = (long double)p.x[i] - p.x[j], dy = (long double)p.y[i] - p.y[j],
+                  dz = (long double)p.z[i] - p.z[j];
+      row += std::sqrt(dx * dx + dy * dy + dz * dz);
+    }
+    s += row;
+  }
+  return 2 * s;
+}
+
+TEST(FastChordSum, AllNearSumIsAsAccurateAsTheExactOne) {
+  // E^2 = 4/3 - S / N^2 keeps only ~1e-6 of S at N = 4096, so a descent sees the sum's
+  // rounding magnified 1e6 times: S must be as good as double allows (the exact sum is within
+  // 1e-16 relative). With 16 nodes and small leaves every pair is near, so any error here is
+  // accumulation: uncompensated chunk sums were 3e-16 to 1e-15 off here.
+  for (uint64_t seed : {1, 2, 3}) {
+    Soa p = test::to_soa(random_points(2048, seed)), g(2048);
+    const long double ref = reference_sum(p);
+    EXPECT_LT(std::abs((long double)chord_sum_and_gradient(p, g) - ref) / ref, 2e-16) << seed;
+    for (uint32_t leaf : {1u, 2u, 4u}) {
+      FastChordSum sum(p, {16, 0.9, leaf});
+      ASSERT_EQ(sum.stats().far_pairs, 0u);
+      EXPECT_LT(std::abs((long double)sum.sum_and_gradient(p, g) - ref) / ref, 2e-16) << seed << " leaf " << leaf;
+    }
+  }
+}
+
 TEST(FastChordSum, GradientIsThatOfTheApproximateSum) {
   // With the structure fixed, moving one point along a tangent changes the approximate sum by
   // its gradient (the line search relies on it).
