@@ -5,7 +5,9 @@
 # of 16 so that most pairs go through the far field (at the default 64 almost all are exact at
 # this size). Both final energies are exact sums. Writes docs/scaling/fast_vs_exact_SIGMA.csv.
 # usage: bash bench/fast_vs_exact.sh [BUILD_DIR] [SIGMA] [NODES...]   (default 0.05, nodes 8 12)
+# ITERATIONS=K in the environment caps every descent at K iterations (default 20000).
 set -euo pipefail
+iterations=${ITERATIONS:-20000}
 build=${1:-build}
 sigma=${2:-0.05}
 shift 2 || shift $# || true
@@ -17,7 +19,7 @@ trap 'rm -rf "$work"' EXIT
 python3 bench/jitter_points.py "$work/table.txt" "$work/start.txt" 1 "$sigma"
 descend() {  # descend LABEL ARGS...: prints LABEL,energy,iterations,stop,seconds
   local label=$1; shift
-  "$build/src/sbn-descend" "$work/start.txt" --iterations 20000 --stall 1e-13 "$@" 2>&1 |
+  "$build/src/sbn-descend" "$work/start.txt" --iterations "$iterations" --stall 1e-13 "$@" 2>&1 |
     tail -1 | sed -E 's/.*energy_after=([^ ]+).* iterations=([^ ]+).* stop=([^ ]+).* seconds=([^ ]+).*/'"$label,$sigma"',\1,\2,\3,\4/'
 }
 out=docs/scaling/fast_vs_exact_$sigma.csv

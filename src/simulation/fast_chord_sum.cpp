@@ -97,6 +97,33 @@ double direct(const double* x, const double* y, const double* z, long a0, long a
   return s;
 }
 
+// One far pair of cells through their nodes: returns w_a^T K w_b and adds K w_b to the
+// potential pa, K^T w_a to pb. Two explicit lanes, not an omp simd reduction: GCC 12 left that
+// one scalar once the chunk sum around it was compensated (+7% instructions per evaluation at
+// N = 16384 with 12 nodes); this form vectorizes, and its order of additions is the source's
+// whatever the target's vector width.
+double far_pair(const double* __restrict K, const double* __restrict wa, const double* __restrict wb,
+                double* __restrict pa, double* __restrict pb, int q2) {
+  double s = 0;
+  for (int k = 0; k < q2; ++k) {
+    const double* row = K + size_t(k) * q2;
+    const double wk = wa[k];
+    double acc0 = 0, acc1 = 0;  // two lanes (q2 is even for even node counts)
+    int l = 0;
+    for (; l + 1 < q2; l += 2) {
+      acc0 += row[l] * wb[l];
+      acc1 += row[l + 1] * wb[l + 1];
+      pb[l] += row[l] * wk;
+      pb[l + 1] += row[l + 1] * wk;
+    }
+    if (l < q2) acc0 += row[l] * wb[l], pb[l] += row[l] * wk;
+    const double acc = acc0 + acc1;
+    pa[k] += acc;
+    s += wk * acc;
+  }
+  return s;
+}
+
 // Cuts `cost` (one entry per pair) into kChunks runs of about equal total.
 std::vector<size_t> equal_cost_cuts(const std::vector<double>& cost) {
   double total = 0;
@@ -405,20 +432,8 @@ double FastChordSum::interact(const std::vector<double>& x, const std::vector<do
       for (size_t e = far_cut_[ch]; e < far_cut_[ch + 1]; ++e) {
         const int a = far_[e].first, b = far_[e].second;
         const double* K = &blocks_[e * size_t(q2) * q2];
-        const double *wa = &w[size_t(a) * q2], *wb = &w[size_t(b) * q2];
-        double *pa = &phi[size_t(a) * q2], *pb = &phi[size_t(b) * q2];
-        for (int k = 0; k < q2; ++k) {
-          const double* row = K + size_t(k) * q2;
-          const double wk = wa[k];
-          double acc = 0;
-#pragma omp simd reduction(+ : acc)
-          for (int l = 0; l < q2; ++l) {
-            acc += row[l] * wb[l];
-            pb[l] += row[l] * wk;
-          }
-          pa[k] += acc;
-          kahan_add(s, comp, wk * acc);
-        }
+        kahan_add(s, comp,
+                  far_pair(K, &w[size_t(a) * q2], &w[size_t(b) * q2], &phi[size_t(a) * q2], &phi[size_t(b) * q2], q2));
       }
       sums[task] = s;
     }
