@@ -30,9 +30,9 @@ const char* kHelp =
     "  --fast          descend on the near-linear pair sum (simulation/fast_chord_sum.h; the\n"
     "                  traced energies are its own, energy_after is exact)\n"
     "  --nodes Q       with --fast: Chebyshev nodes per cell axis (default 8)\n"
-    "  --theta T       with --fast: far-pair opening parameter (default 0.7)\n"
+    "  --theta T       with --fast: far-pair opening parameter (default 0.9)\n"
     "  --leaf L        with --fast: leaf size (default 64)\n"
-    "  --rebuild D     with --fast: rebuild after a move of D mean spacings (default 1)\n";
+    "  --rebuild D     with --fast: rebuild after a move of D mean spacings (default 2)\n";
 
 int run(int argc, char** argv) {
   sbn::Args args(argc, argv,
