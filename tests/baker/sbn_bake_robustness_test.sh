@@ -11,7 +11,7 @@ holder=
 trap '[ -n "$holder" ] && kill -KILL $holder 2>/dev/null; rm -rf "$dir"' EXIT
 fail=0
 say() { echo "FAIL: $*"; fail=1; }
-quick=(--iterations 200 --candidates 1)  # robustness, not quality: keep the bakes short
+quick=(--iterations 200 --candidates 1 --hops 0)  # robustness, not quality: keep the bakes short
 sums() { (cd "$dir/t" && sha256sum manifest.json sbn_*.bin sbn_*.h sbn_tables.h notes.tmp.txt README.md); }
 
 "$bake" --sizes 24,32 "${quick[@]}" --out "$dir/t" 2>/dev/null || say "initial bake failed"
