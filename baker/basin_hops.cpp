@@ -8,7 +8,8 @@
 namespace sbn {
 
 uint32_t basin_hops(uint32_t n) {
-  if (n <= 512) return 40;
+  if (n <= 256) return 40;
+  if (n <= 512) return 80;
   if (n <= 1024) return 8;
   if (n <= 2048) return 3;
   return 1;
