@@ -18,12 +18,14 @@ std::optional<PublicStart> find_public_start(const std::string& dir, uint32_t n)
   std::snprintf(file, sizeof file, "womersley_me%05u.txt", n);
   const std::string path = dir + "/" + file;
   if (!std::filesystem::exists(path)) return std::nullopt;
+  PublicStart s;
+  // The point reader first: it refuses a FIFO or device unopened, where reading the bytes
+  // for the checksum would block.
+  s.points = read_point_file(path);
   std::ifstream in(path, std::ios::binary);
   std::stringstream bytes;
   bytes << in.rdbuf();
   if (!in) throw std::runtime_error("cannot read public start " + path);
-  PublicStart s;
-  s.points = read_point_file(path);
   if (s.points.size() != n)
     throw std::runtime_error("public start " + path + " has " + std::to_string(s.points.size()) + " points, not " +
                              std::to_string(n));

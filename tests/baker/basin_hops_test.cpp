@@ -1,6 +1,7 @@
 // The basin hop's perturbation and the published starts' reader.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <unistd.h>
 #include <cmath>
 #include <filesystem>
@@ -72,6 +73,11 @@ TEST_F(PublicStarts, MissingIsNoneAndDamagedIsAnError) {
   EXPECT_THROW(find_public_start(dir.string(), 4), std::runtime_error);
   write("womersley_me00004.txt", "0 0 1\n0 1 0\n1 0 0\nnan 0 0\n");
   EXPECT_THROW(find_public_start(dir.string(), 4), std::runtime_error);
+  // A FIFO in its place is refused, not read (the read would block).
+  std::filesystem::remove(dir / "womersley_me00004.txt");
+  ASSERT_EQ(::mkfifo((dir / "womersley_me00004.txt").c_str(), 0600), 0);
+  EXPECT_THROW(find_public_start(dir.string(), 4), std::runtime_error);
+  std::filesystem::remove(dir / "womersley_me00004.txt");
   write("womersley_me00004.txt", "0 0 1\n0 1 0\n1 0 0\n0 0 -1\n");
   auto a = find_public_start(dir.string(), 4);
   ASSERT_TRUE(a);
