@@ -55,10 +55,10 @@ Candidate descended_candidate(const std::string& name, const Points& start, cons
   return c;
 }
 
-// A descended candidate with its points and start: where a chain of hops may begin.
+// A descended candidate (its descent.points kept) and its start: where a chain of hops may begin.
 struct Minimum {
   Candidate candidate;
-  Points points, start;
+  Points start;
 };
 
 // The published set, in a seeded shuffled order (its own order follows its construction).
@@ -68,7 +68,7 @@ void try_published(TuneResult& result, const TuneSettings& s, const TuneInputs& 
   seeded_shuffle(start, s.seed);
   Candidate c = descended_candidate(in.published_name, start, s.converged_descent);
   c.published = true;
-  minima.push_back({c, c.descent.points, start});
+  minima.push_back({c, start});
   keep_if_lowest(result, c, &start, progress);
   result.tried.push_back(c);
 }
@@ -87,14 +87,15 @@ void basin_hop(TuneResult& result, uint32_t n, const TuneSettings& s, std::vecto
   for (size_t chain = 0; chain < chains && hops_at(s, n) > 0; ++chain) {
     Minimum here = minima[chain];
     for (uint32_t h = 0; h < hops_at(s, n); ++h) {
-      Points start = jittered(here.points, s.hop_sigma, s.seed + s.hop_seed_offset + 1000 * chain + h);
+      Points start =
+          jittered(here.candidate.descent.points, s.hop_sigma, s.seed + s.hop_seed_offset + 1000 * chain + h);
       Candidate c = descended_candidate("hop:" + std::to_string(h + 1), start, s.converged_descent);
       if (chains > 1) c.start = "hop:" + std::to_string(chain + 1) + "." + std::to_string(h + 1);
       c.qs = here.candidate.qs;
       ++result.hops.steps;
       if (c.energy < here.candidate.energy) {
         here.candidate.energy = c.energy;
-        here.points = c.descent.points;
+        here.candidate.descent.points = c.descent.points;
       }
       // A hop's start is the minimum it perturbs: the chain's origin stays the recorded start.
       if (keep_if_lowest(result, c, &minima[chain].start, progress)) {
@@ -216,7 +217,7 @@ TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
     c.descent = descend_energy(sets[b], s.descent);
     c.descended = true;
     c.energy = c.descent.energy_after;
-    minima.push_back({c, c.descent.points, start});
+    minima.push_back({c, start});
     keep_if_lowest(result, c, &start, progress);
     result.tried.insert(result.tried.end(), cands.begin(), cands.end());
   }
