@@ -12,9 +12,11 @@
 namespace sbn {
 
 ProgressiveOptions default_progressive_options() {
-  // docs/progressive.md, "The trade-off front": greedy insertion, light power-of-two and
-  // full-set weights, aligned blocks, multiplicative-weight rounds toward the targets, then the
-  // full set pressed below spherical Fibonacci.
+  // docs/progressive.md, "The trade-off front": greedy insertion, every prefix weighted, light
+  // power-of-two and full-set weights, aligned blocks, then multiplicative-weight rounds toward
+  // the targets. The point on the front where every prefix band, every block size, every power
+  // of two and the full set are at or below the greedy sequence's and Owen-scrambled Sobol's;
+  // the full set pays for it (4.9% above the standalone table at N = 4096).
   ProgressiveOptions o;
   o.first_level = 16;
   o.insertion = Insertion::GreedySum;
@@ -22,19 +24,48 @@ ProgressiveOptions default_progressive_options() {
   o.reorder_passes = 0;
   o.weights.min_prefix = 16;
   o.weights.every_prefix = 1;
-  o.weights.power_of_two = 1;
+  o.weights.power_of_two = 0.25;
   o.weights.full_set = 1;
-  o.weights.block = 0.25;
+  o.weights.block = 0.35;
   o.emphasis_rounds = 5;
   o.emphasis_power = 16;
-  o.targets.prefix = 1.14;
+  o.targets.prefix = 1.10;
   o.targets.block = 1.20;
-  o.targets.power = 1.05;
-  o.targets.full = 1.005;
+  o.targets.power = 1.10;
+  o.targets.full = 1.01;
   o.targets.limit_power_scale = 1;
-  o.targets.full_limit = 1.0055;
+  // A guard, not a target: a build whose full set ends this far above the standalone table
+  // gets its full set pressed (the committed build ends well inside it).
+  o.targets.full_limit = 1.10;
   o.descent.max_iterations = 300;  // per descent
   return o;
+}
+
+namespace {
+
+nlohmann::json bands_json(const std::vector<double>& energies) {
+  nlohmann::json bands = nlohmann::json::array();
+  for (const RatioSummary& b : prefix_bands(energies))
+    bands.push_back({{"from_k", b.from},
+                     {"to_k", b.to},
+                     {"median_ratio_to_optimum", b.median},
+                     {"worst_ratio_to_optimum", b.worst},
+                     {"worst_k", b.worst_at}});
+  return bands;
+}
+
+}  // namespace
+
+nlohmann::json greedy_baseline(uint32_t n, uint32_t pool, uint64_t seed) {
+  Points g;
+  insert_greedy(g, n, pool, seed);
+  const std::vector<double> e = prefix_energies(g);
+  const PrefixRatios r = prefix_ratios(e, std::min<uint32_t>(16, n));
+  return {{"pool", pool},
+          {"seed", seed},
+          {"median_ratio_to_optimum", r.median},
+          {"worst_ratio_to_optimum", r.worst},
+          {"bands", bands_json(e)}};
 }
 
 nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, double>& standalone) {
@@ -65,13 +96,7 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
     if (auto it = standalone.find(k); it != standalone.end()) c["ratio_to_standalone"] = e[k - 1] / it->second;
     checkpoints.push_back(c);
   }
-  nlohmann::json bands = nlohmann::json::array(), blocks = nlohmann::json::array();
-  for (const RatioSummary& b : prefix_bands(e))
-    bands.push_back({{"from_k", b.from},
-                     {"to_k", b.to},
-                     {"median_ratio_to_optimum", b.median},
-                     {"worst_ratio_to_optimum", b.worst},
-                     {"worst_k", b.worst_at}});
+  nlohmann::json blocks = nlohmann::json::array();
   // Aligned blocks [tK, (t+1)K): what frame t of a renderer taking K directions a frame sees.
   for (const RatioSummary& b : block_summaries(points))
     blocks.push_back({{"size", b.from},
@@ -80,7 +105,7 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
                       {"worst_ratio_to_optimum", b.worst},
                       {"worst_t", b.worst_at}});
   return {{"from_k", from},
-          {"bands", bands},
+          {"bands", bands_json(e)},
           {"blocks", blocks},
           {"worst_ratio_to_optimum", ratios.worst},
           {"worst_k", ratios.worst_k},
@@ -113,10 +138,14 @@ ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
                       {"objective_after", l.objective_after},
                       {"seconds", ms(l.seconds)}});
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  nlohmann::json greedy = greedy_baseline(n, o.pool, o.seed);
+  out.median_ratio = prefix_ratios(prefix_energies(out.points), std::min<uint32_t>(16, n)).median;
+  out.greedy_median_ratio = greedy["median_ratio_to_optimum"].get<double>();
   out.tuning = {{"method", "greedy insertion + prefix- and block-weighted eq. 4 descent, multiplicative-weight rounds"},
                 {"levels", levels},
                 {"standalone_ratios_targeted", used},
                 {"prefixes", prefix_report(out.points, standalone)},
+                {"greedy_sequence", greedy},
                 {"seconds", ms(out.seconds)}};
   return out;
 }

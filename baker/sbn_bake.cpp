@@ -217,7 +217,8 @@ std::map<uint32_t, PublicStart> published_starts(const BakeOptions& o) {
   return found;
 }
 
-// Returns false when the result was not written (not below spherical Fibonacci).
+// Returns false when the result was not written (its median prefix not below the greedy
+// sequence's: a progressive table that does not beat the one-line rule has no use).
 bool bake_progressive_size(BakeRun& run, const SizeLog& log) {
   const uint32_t n = log.n;
   std::map<uint32_t, double> standalone;  // the plain tables beside it, for the prefix ratios
@@ -229,14 +230,17 @@ bool bake_progressive_size(BakeRun& run, const SizeLog& log) {
   double fib = energy(fibonacci_points(n));
   run.work_done += run.cost(n);
   const nlohmann::json& pre = pb.tuning["prefixes"];
-  log.print("progressive E=%.6e (optimum ratio %.5f; prefixes k >= %u: worst %.4f at k=%u, median %.4f) %.1fs",
-            pb.energy, pb.energy / conjectured_optimum(n), pre["from_k"].get<uint32_t>(),
-            pre["worst_ratio_to_optimum"].get<double>(), pre["worst_k"].get<uint32_t>(),
-            pre["median_ratio_to_optimum"].get<double>(), pb.seconds);
-  if (!(pb.energy < fib)) {
+  log.print(
+      "progressive E=%.6e (optimum ratio %.5f; prefixes k >= %u: worst %.4f at k=%u, median %.4f; greedy "
+      "sequence median %.4f) %.1fs",
+      pb.energy, pb.energy / conjectured_optimum(n), pre["from_k"].get<uint32_t>(),
+      pre["worst_ratio_to_optimum"].get<double>(), pre["worst_k"].get<uint32_t>(),
+      pre["median_ratio_to_optimum"].get<double>(), pb.greedy_median_ratio, pb.seconds);
+  if (!beats_greedy_sequence(pb)) {
     std::fprintf(stderr,
-                 "sbn-bake: N=%u: progressive energy %.6e is not below spherical Fibonacci's %.6e; not written\n", n,
-                 pb.energy, fib);
+                 "sbn-bake: N=%u: progressive median prefix ratio %.5f is not below the greedy sequence's %.5f; not "
+                 "written\n",
+                 n, pb.median_ratio, pb.greedy_median_ratio);
     return false;
   }
   TableSetEntry b = progressive_entry(pb, n, progressive_settings_json(run.o.progressive_options, kVersion), fib);

@@ -45,7 +45,9 @@ const char* kHelp =
     "                      them by elimination first\n"
     "  --standalone FILE   'n energy' lines: the standalone energies the ratios refer to\n"
     "  --csv OUT           every prefix's energy and ratio   --out OUT        the points\n"
-    "  --label L           first CSV field\n";
+    "  --label L           first CSV field\n"
+    "  --swaps S           per level after the rounds: S swap trials per new point (order kept where\n"
+    "                      no swap lowers the objective), then one more descent\n";
 
 // Every option but the input: the build's settings.
 sbn::ProgressiveOptions parse_options(const sbn::Args& args) {
@@ -75,6 +77,7 @@ sbn::ProgressiveOptions parse_options(const sbn::Args& args) {
     o.targets.power = t[2] / 1000.0, o.targets.full = t[3] / 1000.0;
   }
   o.pool = uint32_t(args.integer("pool", 65536, 1, 1 << 24));
+  o.swap_trials = uint32_t(args.integer("swaps", 0, 0, 100000));
   const std::string insertion = args.get("insertion", "gap");
   if (insertion != "gap" && insertion != "greedy") throw sbn::UsageError("--insertion: gap or greedy");
   o.insertion = insertion == "greedy" ? sbn::Insertion::GreedySum : sbn::Insertion::LargestGap;
@@ -161,10 +164,10 @@ std::string report(const sbn::Args& args, const sbn::Points& pts, const std::map
 
 int run(int argc, char** argv) {
   sbn::Args args(argc, argv,
-                 {"n",          "seed",     "candidates", "min-prefix",  "every",     "power-of-two", "full-set",
-                  "iterations", "stall",    "out",        "csv",         "input",     "only",         "growth",
-                  "reorder",    "final",    "movable",    "standalone",  "label",     "insertion",    "pool",
-                  "block",      "emphasis", "targets",    "limit-scale", "full-limit"},
+                 {"n",          "seed",     "candidates", "min-prefix",  "every",      "power-of-two", "full-set",
+                  "iterations", "stall",    "out",        "csv",         "input",      "only",         "growth",
+                  "reorder",    "final",    "movable",    "standalone",  "label",      "insertion",    "pool",
+                  "block",      "emphasis", "targets",    "limit-scale", "full-limit", "swaps"},
                  {"order", "help", "greedy-sequence"});
   if (args.has("help")) {
     std::fputs(kHelp, stdout);

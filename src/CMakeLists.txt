@@ -24,7 +24,7 @@ target_link_libraries(sbn_simulation PUBLIC sbn_device sbn_sets sbn_shader_inter
 # The double-precision descent of eq. 4 (the bake's last stage): CPU only, no Vulkan.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LBFGS REQUIRED IMPORTED_TARGET liblbfgs)
-add_library(sbn_descent STATIC simulation/chord_sum.cpp simulation/block_chord_sum.cpp simulation/fast_chord_sum.cpp simulation/fast_energy_descent.cpp simulation/sphere_lbfgs.cpp simulation/energy_descent.cpp simulation/progressive_descent.cpp simulation/progressive_build.cpp simulation/subset_emphasis.cpp)
+add_library(sbn_descent STATIC simulation/chord_sum.cpp simulation/block_chord_sum.cpp simulation/fast_chord_sum.cpp simulation/fast_energy_descent.cpp simulation/sphere_lbfgs.cpp simulation/energy_descent.cpp simulation/progressive_descent.cpp simulation/progressive_build.cpp simulation/subset_emphasis.cpp simulation/order_swaps.cpp)
 target_link_libraries(sbn_descent PUBLIC sbn_sets PRIVATE sbn_metrics PkgConfig::LBFGS OpenMP::OpenMP_CXX)
 
 # Argument parsing alone (no Vulkan), and the device options on top of it.

@@ -9,6 +9,7 @@
 
 #include "sets/basic_sets.h"
 #include "sets/rng.h"
+#include "simulation/order_swaps.h"
 
 namespace sbn {
 
@@ -85,6 +86,21 @@ void insert_greedy(Points& points, uint32_t count, uint32_t pool_size, uint64_t 
   }
 }
 
+namespace {
+
+// Descends the points again under `w` and adds the run to the level's record `r`, whose
+// objective stays that of the level's base weights.
+void descend_again(Points& points, const SubsetWeights& w, const SubsetWeights& base, const ProgressiveSettings& s,
+                   ProgressiveResult& r) {
+  ProgressiveResult again = descend_progressive(points, w, s);
+  points = std::move(again.points);
+  r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
+  r.stop = again.stop;
+  r.objective_after = progressive_objective(points, base);
+}
+
+}  // namespace
+
 ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
   if (n < 2) throw std::invalid_argument("build_progressive: needs at least 2 points");
   if (o.first_level < 2) throw std::invalid_argument("build_progressive: the first level needs at least 2 points");
@@ -116,30 +132,25 @@ ProgressiveBuild build_progressive(uint32_t n, const ProgressiveOptions& o) {
     b.points = std::move(r.points);
     for (uint32_t pass = 0; pass < o.reorder_passes && level > 0; ++pass) {
       order_tail_by_elimination(b.points, sizes[level - 1]);
-      ProgressiveResult again = descend_progressive(b.points, subset_weights(size, weights), settings);
-      b.points = std::move(again.points);
-      r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
-      r.objective_after = again.objective_after, r.stop = again.stop;
+      descend_again(b.points, subset_weights(size, weights), subset_weights(size, weights), settings, r);
     }
     SubsetEmphasis emphasis(size, weights, o.targets, o.emphasis_power);
     for (uint32_t round = 0; round < o.emphasis_rounds; ++round) {
       emphasis.update(b.points);
-      ProgressiveResult again = descend_progressive(b.points, emphasis.weights(), settings);
-      b.points = std::move(again.points);
-      r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
-      r.stop = again.stop;
-      r.objective_after = progressive_objective(b.points, subset_weights(size, weights));
+      descend_again(b.points, emphasis.weights(), subset_weights(size, weights), settings, r);
     }
-    // The last level's full set is a limit, not a figure to trade: press it until it is met.
+    if (o.swap_trials > 0 && level > 0) {
+      const SubsetWeights w = o.emphasis_rounds > 0 ? emphasis.weights() : subset_weights(size, weights);
+      const size_t first = sizes[level - 1];
+      improve_order_by_swaps(b.points, w, first, size, o.swap_trials * uint32_t(size - first), o.seed * 7919 + level);
+      descend_again(b.points, w, subset_weights(size, weights), settings, r);
+    }
+    // A limit on the last level's full set: while it is above, raise its weight and descend again.
     for (uint32_t t = 0; level + 1 == sizes.size() && weights.full_set > 0 && o.emphasis_rounds > 0 &&
                          t < o.targets.full_limit_tries && emphasis.full_to_standalone(b.points) > o.targets.full_limit;
          ++t) {
       emphasis.press_full(4.0);
-      ProgressiveResult again = descend_progressive(b.points, emphasis.weights(), settings);
-      b.points = std::move(again.points);
-      r.iterations += again.iterations, r.evaluations += again.evaluations, r.seconds += again.seconds;
-      r.stop = again.stop;
-      r.objective_after = progressive_objective(b.points, subset_weights(size, weights));
+      descend_again(b.points, emphasis.weights(), subset_weights(size, weights), settings, r);
     }
     ProgressiveLevel l{size, r.iterations, r.evaluations, r.stop, r.objective_before, r.objective_after, r.seconds};
     b.levels.push_back(l);

@@ -30,6 +30,8 @@ struct ProgressiveOptions {
   uint32_t final_passes = 0;     // at the end: reorder every level's points by elimination, descend again
   uint32_t emphasis_rounds = 0;  // per level: descend again this many times, each time with the
   double emphasis_power = 8;     // weights of a SubsetEmphasis round of this exponent
+  uint32_t swap_trials = 0;      // per level, after the rounds: swap trials per new point of the
+                                 // level (order_swaps.h) under the rounds' weights, then one more descent
   EmphasisTargets targets;
   PrefixWeights weights;
   ProgressiveSettings descent;                  // per level (on_iteration is ignored)

@@ -52,42 +52,47 @@ SubsetWeights subset_weights(size_t n, const PrefixWeights& w) {
   return out;
 }
 
-namespace {
-
 // f(y) = sum a E^2 over the weighted subsets with a = w / (E*^2 sum w), and E^2 = 4/3 - S / k^2
 // for a subset of k points, S its ordered-pair chord sum. So f = (4/3) sum a minus the pair
 // sum of 2 r_ij times the a / k^2 of every subset that holds the pair: for prefixes that is
 // c_j = sum_{k > j} a_k / k^2, for blocks a sum over the levels the pair shares.
-struct Problem {
-  size_t n;
+PairWeights progressive_pair_weights(size_t n, const SubsetWeights& w, double* constant_out) {
+  const double total = total_weight(n, w);
+  if (!(total > 0)) throw std::invalid_argument("descend_progressive: all weights are zero");
   PairWeights pair;
   double constant = 0;
-  Problem(size_t n_, const SubsetWeights& w) : n(n_) {
-    const double total = total_weight(n, w);
-    if (!(total > 0)) throw std::invalid_argument("descend_progressive: all weights are zero");
-    pair.later.assign(n, 0.0);
-    double tail = 0;
-    for (size_t k = n; k >= 1; --k) {  // later[j] sums the prefixes k >= j + 1
-      double target = conjectured_optimum(k);
-      double a = w.prefix[k - 1] / (target * target * total);
+  pair.later.assign(n, 0.0);
+  double tail = 0;
+  for (size_t k = n; k >= 1; --k) {  // later[j] sums the prefixes k >= j + 1
+    double target = conjectured_optimum(k);
+    double a = w.prefix[k - 1] / (target * target * total);
+    constant += a * 4.0 / 3.0;
+    tail += a / (double(k) * double(k));
+    pair.later[k - 1] = tail;
+  }
+  pair.levels = n > 1 ? int(std::bit_width(n - 1)) : 0;
+  const size_t stride = size_t(pair.levels) + 1;
+  pair.shared.assign(n * stride, 0.0);
+  for (size_t m = 0; m < w.block.size() && m <= size_t(pair.levels); ++m) {
+    const double k = double(size_t(1) << m), target = conjectured_optimum(size_t(1) << m);
+    for (size_t t = 0; t < complete_blocks(n, m); ++t) {
+      const double a = block_weight(w, m, t) / (target * target * total);
+      if (a == 0) continue;
       constant += a * 4.0 / 3.0;
-      tail += a / (double(k) * double(k));
-      pair.later[k - 1] = tail;
-    }
-    pair.levels = n > 1 ? int(std::bit_width(n - 1)) : 0;
-    const size_t stride = size_t(pair.levels) + 1;
-    pair.shared.assign(n * stride, 0.0);
-    for (size_t m = 0; m < w.block.size() && m <= size_t(pair.levels); ++m) {
-      const double k = double(size_t(1) << m), target = conjectured_optimum(size_t(1) << m);
-      for (size_t t = 0; t < complete_blocks(n, m); ++t) {
-        const double a = block_weight(w, m, t) / (target * target * total);
-        if (a == 0) continue;
-        constant += a * 4.0 / 3.0;
-        for (size_t i = t << m; i < (t + 1) << m; ++i)
-          for (size_t level = 0; level <= m; ++level) pair.shared[i * stride + level] += a / (k * k);
-      }
+      for (size_t i = t << m; i < (t + 1) << m; ++i)
+        for (size_t level = 0; level <= m; ++level) pair.shared[i * stride + level] += a / (k * k);
     }
   }
+  if (constant_out) *constant_out = constant;
+  return pair;
+}
+
+namespace {
+
+struct Problem {
+  PairWeights pair;
+  double constant = 0;
+  Problem(size_t n, const SubsetWeights& w) { pair = progressive_pair_weights(n, w, &constant); }
 };
 
 double since(std::chrono::steady_clock::time_point t) {

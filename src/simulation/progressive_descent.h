@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sets/point_set.h"
+#include "simulation/block_chord_sum.h"
 
 namespace sbn {
 
@@ -58,6 +59,11 @@ ProgressiveResult descend_progressive(const Points& start, const SubsetWeights& 
 // Prefixes only (prefix_weights).
 ProgressiveResult descend_progressive(const Points& start, const std::vector<double>& prefix_weights,
                                       const ProgressiveSettings& settings = {});
+
+// The objective as a pair sum: sum w (E/E*)^2 / sum w = constant - sum over ordered pairs of
+// weight(i, j) |x_i - x_j|, weight from the returned tables (block_chord_sum.h). Throws
+// std::invalid_argument if all weights are zero.
+PairWeights progressive_pair_weights(size_t n, const SubsetWeights& weights, double* constant = nullptr);
 
 // sum w (E/E*)^2 / sum w over the weighted prefixes and blocks of `points`.
 double progressive_objective(const Points& points, const SubsetWeights& weights);

@@ -9,6 +9,7 @@
 #include "metrics/energy.h"
 #include "metrics/prefix_energy.h"
 #include "metrics/structure.h"
+#include "progressive_bake.h"
 #include "public_starts.h"
 #include "sets/basic_sets.h"
 #include "simulation/energy_descent.h"
@@ -131,28 +132,41 @@ TEST(CommittedTables, SmallTablesSitAtALocalMinimumOfEq4) {
   }
 }
 
+// The committed manifest, its progressive entry and the standalone tables' energies by size.
+struct CommittedProgressive {
+  Manifest manifest;
+  std::map<uint32_t, double> standalone;
+  const ManifestEntry* table = nullptr;  // into manifest.tables
+};
+
+void read_committed_progressive(CommittedProgressive& c) {
+  c.manifest = read_manifest(kDir + "/manifest.json");
+  for (const auto& e : c.manifest.tables) {
+    if (e.progressive)
+      c.table = &e;
+    else
+      c.standalone[e.n] = e.energy;
+  }
+}
+
 // The committed progressive table, recomputed from its stored floats: the manifest's prefix
 // report (worst, bands, aligned blocks) is true, every aligned block of 16..N/2 points is
-// within 1.30 of the optimum, the full set is below spherical Fibonacci, every power-of-two
-// prefix is within 15% of the standalone table of its size (docs/progressive.md has the
-// targets and what they cost), and the prefixes from 512 on are structure-free by the
-// spectral measure.
+// within 1.30 of the optimum, the median prefix is below the greedy sequence's the manifest
+// records, every power-of-two prefix is within 15% of the standalone table of its size
+// (docs/progressive.md has the targets and what they cost), and the prefixes from 512 on are
+// structure-free by the spectral measure.
 TEST(CommittedTables, ProgressivePrefixes) {
-  Manifest m = read_manifest(kDir + "/manifest.json");
-  std::map<uint32_t, double> standalone;
-  const ManifestEntry* prog = nullptr;
-  for (const auto& e : m.tables) {
-    if (e.progressive)
-      prog = &e;
-    else
-      standalone[e.n] = e.energy;
-  }
-  ASSERT_NE(prog, nullptr) << "tables/ has no progressive table";
+  CommittedProgressive c;
+  read_committed_progressive(c);
+  ASSERT_NE(c.table, nullptr) << "tables/ has no progressive table";
+  const ManifestEntry* prog = c.table;
+  const std::map<uint32_t, double>& standalone = c.standalone;
   Points p = points_of(*prog);
   std::vector<double> e = prefix_energies(p);
   EXPECT_NEAR(e.back(), prog->energy, 1e-12 * prog->energy);  // another summation order than energy()
-  EXPECT_LT(e.back(), energy(fibonacci_points(prog->n)));
   const auto& report = prog->tuning.at("prefixes");
+  EXPECT_LT(report.at("median_ratio_to_optimum").get<double>(),
+            prog->tuning.at("greedy_sequence").at("median_ratio_to_optimum").get<double>());
   double worst = 0;
   for (uint32_t k = 16; k <= prog->n; ++k) worst = std::max(worst, e[k - 1] / conjectured_optimum(k));
   EXPECT_DOUBLE_EQ(report.at("worst_ratio_to_optimum").get<double>(), worst);
@@ -172,12 +186,53 @@ TEST(CommittedTables, ProgressivePrefixes) {
   }
   for (uint32_t k = 32; k <= prog->n; k *= 2) {
     ASSERT_TRUE(standalone.count(k)) << k;
-    EXPECT_LT(e[k - 1] / standalone[k], 1.15) << "k = " << k;
+    EXPECT_LT(e[k - 1] / standalone.at(k), 1.15) << "k = " << k;
     if (k >= kMinRoughnessN && k <= 2048) {
       Points prefix(p.begin(), p.begin() + k);
       EXPECT_LE(spectral_roughness(prefix), kMaxSpectralRoughness) << "k = " << k;
     }
   }
+}
+
+struct SequenceFigures {
+  std::vector<RatioSummary> bands, blocks;
+  std::map<uint32_t, double> to_standalone;  // every power of two from 32, and N
+};
+
+SequenceFigures figures_of(const Points& p, const std::map<uint32_t, double>& standalone) {
+  SequenceFigures f;
+  std::vector<double> e = prefix_energies(p);
+  f.bands = prefix_bands(e);
+  f.blocks = block_summaries(p);
+  for (uint32_t k = 32; k <= p.size(); k *= 2) f.to_standalone[k] = e[k - 1] / standalone.at(k);
+  return f;
+}
+
+// The committed progressive table against the greedy eq. 4 sequence of the same size (each
+// point maximises its summed chord to the earlier ones, best of 200000 seeded candidates,
+// refined: the peer in docs/progressive.md): at or below it on every figure, the median and
+// the worst of every prefix band and of every block size, every power of two and the full set
+// to the standalone tables.
+TEST(CommittedTables, ProgressiveTableIsAtOrBelowTheGreedySequenceOnEveryFigure) {
+  CommittedProgressive c;
+  read_committed_progressive(c);
+  ASSERT_NE(c.table, nullptr) << "tables/ has no progressive table";
+  const ManifestEntry* prog = c.table;
+  const std::map<uint32_t, double>& standalone = c.standalone;
+  Points greedy;
+  insert_greedy(greedy, prog->n, 200000, 1);
+  const SequenceFigures t = figures_of(points_of(*prog), standalone), g = figures_of(greedy, standalone);
+  ASSERT_EQ(t.bands.size(), g.bands.size());
+  for (size_t b = 0; b < t.bands.size(); ++b) {
+    EXPECT_LE(t.bands[b].median, g.bands[b].median) << "band from " << t.bands[b].from;
+    EXPECT_LE(t.bands[b].worst, g.bands[b].worst) << "band from " << t.bands[b].from;
+  }
+  ASSERT_EQ(t.blocks.size(), g.blocks.size());
+  for (size_t b = 0; b < t.blocks.size(); ++b) {
+    EXPECT_LE(t.blocks[b].median, g.blocks[b].median) << "blocks of " << t.blocks[b].from;
+    EXPECT_LE(t.blocks[b].worst, g.blocks[b].worst) << "blocks of " << t.blocks[b].from;
+  }
+  for (const auto& [k, r] : t.to_standalone) EXPECT_LE(r, g.to_standalone.at(k)) << "k = " << k;
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 add_executable(metrics_tests peer_sets_test.cpp geometry_metrics_test.cpp spectrum_test.cpp integration_test.cpp
                structure_test.cpp energy_descent_test.cpp progressive_test.cpp
-               progressive_blocks_test.cpp fast_chord_sum_test.cpp)
+               progressive_blocks_test.cpp fast_chord_sum_test.cpp order_swaps_test.cpp)
 target_link_libraries(metrics_tests PRIVATE sbn_quality sbn_peers sbn_descent GTest::gtest_main OpenMP::OpenMP_CXX)
 target_compile_definitions(metrics_tests PRIVATE SBN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(metrics_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
