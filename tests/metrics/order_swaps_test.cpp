@@ -55,7 +55,9 @@ TEST(OrderSwaps, EveryTakenSwapLowersTheObjectiveRecomputedFromScratch) {
   for (uint64_t seed = 1; seed <= 200; ++seed) {
     SwapSearch r = improve_order_by_swaps(p, w, 32, 96, 1, seed);
     EXPECT_LE(r.objective_after, before + 1e-15) << seed;
-    if (r.taken) EXPECT_LT(r.objective_after, before) << seed;
+    if (r.taken) {
+      EXPECT_LT(r.objective_after, before) << seed;
+    }
     taken += r.taken;
     before = r.objective_after;
   }
