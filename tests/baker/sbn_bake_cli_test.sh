@@ -95,6 +95,19 @@ grep -qF -- "--hops 1" "$dir/nostart/sbn_0024.h" || say "--hops is not in the re
 # parent differs from the 2048 beside it.
 committed=$(dirname "$0")/../../tables
 cp -r "$committed" "$dir/big"
+# The committed tables record the device that baked them, and a table from another device is
+# not current (Debian 13's lavapipe, a GPU). The copy says this machine's device instead (the
+# one the 24-point bake above recorded), so what is tested is the parent rule, not the device.
+python3 - "$dir/big/manifest.json" "$dir/nostart/manifest.json" <<'PY' || say "test set-up: no device to carry over"
+import json, sys
+m, here = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+device = here["tables"][0]["tuning"]["settings"]["device"]
+for t in m["tables"]:
+    s = t["tuning"].get("settings", {})
+    if "device" in s:
+        s["device"] = device
+json.dump(m, open(sys.argv[1], "w"), indent=2)
+PY
 "$bake" --sizes 8192 --out "$dir/big" 2>"$dir/logbig" || say "committed 8192: bake failed"
 grep -q "N=8192 current, kept" "$dir/logbig" || say "committed 8192 not kept: $(cat "$dir/logbig")"
 grep -q "N=2048 is added" "$dir/logbig" || say "the parent 2048 was not added"
