@@ -139,7 +139,6 @@ ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
                       {"seconds", ms(l.seconds)}});
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json greedy = greedy_baseline(n, o.pool, o.seed);
-  out.median_ratio = prefix_ratios(prefix_energies(out.points), std::min<uint32_t>(16, n)).median;
   out.greedy_median_ratio = greedy["median_ratio_to_optimum"].get<double>();
   out.tuning = {{"method", "greedy insertion + prefix- and block-weighted eq. 4 descent, multiplicative-weight rounds"},
                 {"levels", levels},
@@ -147,6 +146,7 @@ ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
                 {"prefixes", prefix_report(out.points, standalone)},
                 {"greedy_sequence", greedy},
                 {"seconds", ms(out.seconds)}};
+  out.median_ratio = out.tuning["prefixes"]["median_ratio_to_optimum"].get<double>();  // computed once, in the report
   return out;
 }
 
