@@ -3,7 +3,7 @@ find_package(nlohmann_json REQUIRED)
 # library package does not need it).
 find_package(Qhull REQUIRED)
 add_library(sbn_baker STATIC size_spec.cpp tuner.cpp progressive_bake.cpp large_structure.cpp sphere_delaunay.cpp
-                             refined_start.cpp large_figures.cpp basin_hops.cpp public_starts.cpp)
+                             refined_start.cpp large_figures.cpp basin_hops.cpp public_starts.cpp set_command.cpp)
 # The published starting sets (starts/, with their licence) are read from the source tree.
 set_source_files_properties(public_starts.cpp PROPERTIES COMPILE_DEFINITIONS
                             SBN_PUBLIC_STARTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/starts")

@@ -23,8 +23,8 @@ void SizeLog::candidate(const Candidate& c, double elapsed) const {
     print("start=%s eq.4 descent on the near-linear sum: %u iterations, %u builds, %s, E~%.6e (%.1fs elapsed)",
           c.start.c_str(), c.descent.iterations, c.builds, c.descent.stop.c_str(), c.energy, elapsed);
   else if (c.descended)
-    print("start=%s eq.4 descent: %u iterations, %s, E=%.6e (%.1fs elapsed)", c.start.c_str(), c.descent.iterations,
-          c.descent.stop.c_str(), c.energy, elapsed);
+    print("start=%s eq.4 descent: %u iterations, %s, E=%.6e%s (%.1fs elapsed)", c.start.c_str(), c.descent.iterations,
+          c.descent.stop.c_str(), c.energy, c.globally_ordered ? ", globally ordered: refused" : "", elapsed);
   else
     print("start=%s qs=%.4g dynamics: %u iterations, %s, E=%.6e (%.1fs elapsed)", c.start.c_str(), c.qs, c.iterations,
           c.stop.c_str(), c.energy, elapsed);

@@ -7,7 +7,7 @@
 namespace sbn {
 
 nlohmann::json plain_settings_json(const TuneSettings& settings, uint32_t n, const std::string& device,
-                                   const std::string& tool_version, const PublicStart* published) {
+                                   const std::string& tool_version, const std::vector<PublicStart>& starts) {
   nlohmann::json j = {{"law", law_name(settings.law)},
                       {"max_iterations", settings.max_iterations},
                       {"tolerance", settings.tolerance},
@@ -30,12 +30,12 @@ nlohmann::json plain_settings_json(const TuneSettings& settings, uint32_t n, con
                                          {"max_iterations", converged.max_iterations},
                                          {"energy_stall", converged.energy_stall},
                                          {"memory", converged.memory}};
-  if (published)
-    j["published_start"] = {{"name", published->name},
-                            {"file", published->file},
-                            {"sha256", published->sha256},
-                            {"order", "seeded shuffle"},
-                            {"descent", n > settings.fast_above ? nlohmann::json("fast_descent") : converged_json}};
+  for (const PublicStart& start : starts)
+    j[start.settings_key] = {{"name", start.name},
+                             {"file", start.file},
+                             {"sha256", start.sha256},
+                             {"order", "seeded shuffle"},
+                             {"descent", n > settings.fast_above ? nlohmann::json("fast_descent") : converged_json}};
   if (hops_at(settings, n) > 0) {
     j["basin_hops"] = {{"steps", hops_at(settings, n)},
                        {"sigma_spacings", settings.hop_sigma},

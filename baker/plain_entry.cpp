@@ -48,6 +48,7 @@ nlohmann::json candidates_json(const TuneResult& r) {
                         {"seconds", ms(c.seconds)}};
     if (c.descended) t["descent"] = descent_json(c.descent);
     if (c.fast) t["descent"]["builds"] = c.builds;
+    if (c.globally_ordered) t["refused"] = "globally ordered (spectral roughness)";
     tried.push_back(t);
   }
   return tried;

@@ -27,6 +27,12 @@ struct ProgressiveBake {
 ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
                                  const std::map<uint32_t, double>& standalone);
 
+// The power-of-two targets relative to the optimum that the standalone tables give, by size
+// 16..n (the tuning's "standalone_ratios_targeted"): a progressive table is current only while
+// the plain tables beside it give the ones it recorded.
+nlohmann::json standalone_ratios_targeted(uint32_t n, const ProgressiveOptions& options,
+                                          const std::map<uint32_t, double>& standalone);
+
 // Whether the bake writes it: its median prefix ratio below the greedy sequence's of its size.
 // A progressive table that does not beat that one-line rule has no use.
 inline bool beats_greedy_sequence(const ProgressiveBake& pb) { return pb.median_ratio < pb.greedy_median_ratio; }

@@ -22,6 +22,7 @@
 #include "progressive_entry.h"
 #include "public_starts.h"
 #include "refined_start.h"
+#include "set_command.h"
 #include "sets/basic_sets.h"
 #include "tables/manifest.h"
 #include "tuner.h"
@@ -64,8 +65,9 @@ std::string help() {
          "  --hops K             basin hops per chain, sizes up to 4096 (default: 40 in each of 4\n"
          "                       chains up to N = 256, 80 at 512, 8 at 1024, 3 at 2048, 1 above;\n"
          "                       0 for none)\n"
-         "  --starts DIR         published starting sets womersley_meNNNNN.txt (default: the source\n"
-         "                       tree's baker/starts; 'none' for none): one more candidate per size\n"
+         "  --starts DIR         starting sets: published womersley_meNNNNN.txt and searched minima\n"
+         "                       search_NNNNN.txt (default: the source tree's baker/starts; 'none'\n"
+         "                       for none): one more candidate per file of the size\n"
          "  --force              re-bake sizes that are already current\n"
          "  --progressive        bake progressive tables instead (sbn_progressive_NNNN): every prefix\n"
          "                       of the first K points, K = 1..N, is a good K-point set\n"
@@ -118,6 +120,7 @@ using Key = std::pair<uint32_t, bool>;
 struct ExistingTables {
   std::map<Key, TableSetEntry> tables;
   std::map<Key, bool> current;  // its stored settings are the ones this run would use
+  std::string command;          // the set's regenerating command
 };
 
 // Every table the directory holds now: kept unless re-baked. A damaged one is reported and
@@ -135,6 +138,7 @@ ExistingTables read_existing_tables(const std::string& dir, const BakeOptions& o
     throw UsageError(std::string(e.what()) +
                      "; its tables cannot be carried over, so nothing is baked (fix or move the manifest away)");
   }
+  x.command = m.command;
   std::set<Key> wanted;
   for (uint32_t n : o.sizes) wanted.insert({n, o.progressive});
   std::string unwanted;
@@ -169,7 +173,8 @@ struct BakeRun {
   const Device& device;
   std::string dir;
   std::map<Key, TableSetEntry> tables;
-  std::map<uint32_t, PublicStart> published;  // the published starts of the sizes that have one
+  std::string previous_command;                            // the set's, before this run
+  std::map<uint32_t, std::vector<PublicStart>> published;  // the baker/starts sets of the sizes asked for
   Clock::time_point t0 = Clock::now();
   double work_total = 0, work_done = 0;
 
@@ -182,12 +187,13 @@ struct BakeRun {
     if (n > o.settings.fast_above) return 40.0 * n * std::log2(double(n));
     return double(n) * n * (1 + 2.0 * hop_chains(n) * hops_at(o.settings, n)) + 2e5;
   }
-  const PublicStart* published_start(uint32_t n) const {
+  const std::vector<PublicStart>& starts(uint32_t n) const {
+    static const std::vector<PublicStart> none;
     auto it = published.find(n);
-    return it == published.end() ? nullptr : &it->second;
+    return it == published.end() ? none : it->second;
   }
   nlohmann::json plain_settings(uint32_t n) const {
-    return plain_settings_json(o.settings, n, device.name(), kVersion, published_start(n));
+    return plain_settings_json(o.settings, n, device.name(), kVersion, starts(n));
   }
   std::string command(uint32_t n) const {
     return "sbn-bake --sizes " + std::to_string(n) + " --out " + o.out_arg + o.setting_flags;
@@ -196,20 +202,25 @@ struct BakeRun {
   // keeps what it finished.
   void write_all() const {
     std::vector<TableSetEntry> all;
-    for (const auto& [key, entry] : tables) all.push_back(entry);
+    bool covers_set = true;
+    for (const auto& [key, entry] : tables) {
+      all.push_back(entry);
+      covers_set =
+          covers_set && key.second == o.progressive && std::count(o.sizes.begin(), o.sizes.end(), key.first) > 0;
+    }
+    const BakeCommand command{o.sizes_spec, o.out_arg, o.setting_flags};
     write_table_set(dir, all,
-                    {"sbn-bake --sizes " + o.sizes_spec + " --out " + o.out_arg + o.setting_flags, kVersion,
-                     "spherical blue noise"});
+                    {set_command_after(previous_command, command, covers_set), kVersion, "spherical blue noise"});
   }
 };
 
-// The published starts of the sizes asked for (read before any work: a damaged file is an error).
-std::map<uint32_t, PublicStart> published_starts(const BakeOptions& o) {
-  std::map<uint32_t, PublicStart> found;
+// The baker/starts sets of the sizes asked for (read before any work: a damaged file is an error).
+std::map<uint32_t, std::vector<PublicStart>> published_starts(const BakeOptions& o) {
+  std::map<uint32_t, std::vector<PublicStart>> found;
   if (o.progressive || o.starts_dir.empty()) return found;
   for (uint32_t n : o.sizes) {
     try {
-      if (auto p = find_public_start(o.starts_dir, n)) found.emplace(n, std::move(*p));
+      found.emplace(n, find_starts(o.starts_dir, n));
     } catch (const std::runtime_error& e) {
       throw UsageError(std::string("--starts: ") + e.what());
     }
@@ -217,13 +228,19 @@ std::map<uint32_t, PublicStart> published_starts(const BakeOptions& o) {
   return found;
 }
 
+// The plain tables' energies by size: a progressive table's power-of-two targets and ratios.
+std::map<uint32_t, double> standalone_energies(const BakeRun& run) {
+  std::map<uint32_t, double> standalone;
+  for (const auto& [key, entry] : run.tables)
+    if (!key.second) standalone[key.first] = entry.table.energy;
+  return standalone;
+}
+
 // Returns false when the result was not written (its median prefix not below the greedy
 // sequence's: a progressive table that does not beat the one-line rule has no use).
 bool bake_progressive_size(BakeRun& run, const SizeLog& log) {
   const uint32_t n = log.n;
-  std::map<uint32_t, double> standalone;  // the plain tables beside it, for the prefix ratios
-  for (const auto& [key, entry] : run.tables)
-    if (!key.second) standalone[key.first] = entry.table.energy;
+  const std::map<uint32_t, double> standalone = standalone_energies(run);
   ProgressiveOptions options = run.o.progressive_options;
   options.log = [&](const std::string& line) { log.print("progressive %s", line.c_str()); };
   ProgressiveBake pb = bake_progressive(n, options, standalone);
@@ -265,6 +282,18 @@ bool parent_unchanged(const BakeRun& run, uint32_t n) {
          energy->get<double>() == parent->second.table.energy && size->get<uint64_t>() == parent->second.table.n;
 }
 
+// A progressive table aims its power-of-two prefixes at the plain tables beside it: it is
+// current only while they give the targets it recorded (a re-baked plain table moves them).
+bool standalone_unchanged(const BakeRun& run, uint32_t n) {
+  if (!run.o.progressive) return true;
+  auto self = run.tables.find({n, true});
+  if (self == run.tables.end()) return false;
+  const nlohmann::json& tuning = self->second.tuning;
+  if (!tuning.is_object() || !tuning.contains("standalone_ratios_targeted")) return false;
+  return tuning["standalone_ratios_targeted"] ==
+         standalone_ratios_targeted(n, run.o.progressive_options, standalone_energies(run));
+}
+
 // Returns false when the result was not written (not below spherical Fibonacci).
 bool bake_plain_size(BakeRun& run, const SizeLog& log) {
   const uint32_t n = log.n;
@@ -286,10 +315,7 @@ bool bake_plain_size(BakeRun& run, const SizeLog& log) {
   }
   TuneInputs inputs;
   if (fast) inputs.parent = &parent;
-  if (const PublicStart* p = run.published_start(n)) {
-    inputs.published = &p->points;
-    inputs.published_name = p->name;
-  }
+  for (const PublicStart& p : run.starts(n)) inputs.starts.push_back({p.name, &p.points});
   TuneResult r = tune_size(run.device, n, settings, progress, inputs);
   // At the fast sizes Fibonacci's energy comes from the approximate sum (its ratio to the
   // optimum is ~1% above the tables', far beyond the sum's error); the table's is exact.
@@ -335,7 +361,7 @@ int bake(int argc, char** argv) {
     std::fprintf(stderr, "sbn-bake: N=%u is added: the start of N=%u refines it (kept if current, even with --force)\n",
                  p, 4 * p);
 
-  std::map<uint32_t, PublicStart> published = published_starts(o);  // bad input costs no time
+  std::map<uint32_t, std::vector<PublicStart>> published = published_starts(o);  // bad input costs no time
   DeviceSession session = open_device(args);
   OutputDirectory out = open_output_directory(o.out);
   BakeRun run{o, *session.device, out.path};
@@ -345,13 +371,15 @@ int bake(int argc, char** argv) {
     return e.progressive ? progressive_settings : run.plain_settings(e.n);
   });
   run.tables = std::move(existing.tables);
+  run.previous_command = existing.command;
   run.t0 = Clock::now();
   for (uint32_t n : o.sizes) run.work_total += run.cost(n);
   int failures = 0;
   for (size_t idx = 0; idx < o.sizes.size(); ++idx) {
     const SizeLog log{idx + 1, o.sizes.size(), o.sizes[idx]};
     const bool added = std::count(o.parents_added.begin(), o.parents_added.end(), log.n) > 0;
-    if ((!o.force || added) && existing.current[{log.n, o.progressive}] && parent_unchanged(run, log.n)) {
+    if ((!o.force || added) && existing.current[{log.n, o.progressive}] && parent_unchanged(run, log.n) &&
+        standalone_unchanged(run, log.n)) {
       std::fprintf(stderr, "[%zu/%zu] N=%u current, kept (%s)\n", log.index, log.count, log.n,
                    added ? "a start's parent: --force does not re-bake it" : "--force re-bakes");
       run.work_done += run.cost(log.n);

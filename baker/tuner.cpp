@@ -8,6 +8,7 @@
 
 #include "basin_hops.h"
 #include "metrics/energy.h"
+#include "metrics/structure.h"
 #include "refined_start.h"
 #include "sets/basic_sets.h"
 #include "simulation/gpu_simulation.h"
@@ -55,18 +56,23 @@ Candidate descended_candidate(const std::string& name, const Points& start, cons
   return c;
 }
 
+// Global order by the spectral roughness, where it is judged (docs/structure.md).
+bool globally_ordered(const Points& points) {
+  return points.size() >= kMinRoughnessN && spectral_roughness(points) > kMaxSpectralRoughness;
+}
+
 // A descended candidate (its descent.points kept) and its start: where a chain of hops may begin.
 struct Minimum {
   Candidate candidate;
   Points start;
 };
 
-// The published set, in a seeded shuffled order (its own order follows its construction).
-void try_published(TuneResult& result, const TuneSettings& s, const TuneInputs& in, std::vector<Minimum>& minima,
+// A set of baker/starts, in a seeded shuffled order (its own order follows its construction).
+void try_published(TuneResult& result, const TuneSettings& s, const TuneInputs::Start& in, std::vector<Minimum>& minima,
                    const std::function<void(const Candidate&)>& progress) {
-  Points start = *in.published;
+  Points start = *in.points;
   seeded_shuffle(start, s.seed);
-  Candidate c = descended_candidate(in.published_name, start, s.converged_descent);
+  Candidate c = descended_candidate(in.name, start, s.converged_descent);
   c.published = true;
   minima.push_back({c, start});
   keep_if_lowest(result, c, &start, progress);
@@ -93,12 +99,20 @@ void basin_hop(TuneResult& result, uint32_t n, const TuneSettings& s, std::vecto
       if (chains > 1) c.start = "hop:" + std::to_string(chain + 1) + "." + std::to_string(h + 1);
       c.qs = here.candidate.qs;
       ++result.hops.steps;
-      if (c.energy < here.candidate.energy) {
+      // A lower minimum with global order is not taken, by the chain nor as the table: hops
+      // reach ordered minima (at N = 512 one 8.6e-7 below its chain's best had a spectral
+      // roughness of 0.574), and every table must be structure-free (docs/structure.md).
+      const bool lower = c.energy < here.candidate.energy;
+      c.globally_ordered = lower && globally_ordered(c.descent.points);
+      if (lower && !c.globally_ordered) {
         here.candidate.energy = c.energy;
         here.candidate.descent.points = c.descent.points;
       }
-      // A hop's start is the minimum it perturbs: the chain's origin stays the recorded start.
-      if (keep_if_lowest(result, c, &minima[chain].start, progress)) {
+      if (c.globally_ordered) {
+        c.descent.points.clear();
+        progress(c);
+      } else if (keep_if_lowest(result, c, &minima[chain].start, progress)) {
+        // A hop's start is the minimum it perturbs: the chain's origin stays the recorded start.
         ++result.hops.accepted;
         result.origin = minima[chain].candidate;
       }
@@ -167,7 +181,7 @@ TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
   if (n > s.fast_above) {
     if (!in.parent) throw std::invalid_argument("tune_size: N=" + std::to_string(n) + " needs the table it refines");
     tune_fast(result, s, "refined:" + std::to_string(in.parent->size()), refine_by_four(*in.parent, n), progress);
-    if (in.published) tune_fast(result, s, in.published_name, *in.published, progress, true);
+    for (const TuneInputs::Start& start : in.starts) tune_fast(result, s, start.name, *start.points, progress, true);
     result.seconds = since(t0);
     return result;
   }
@@ -221,7 +235,7 @@ TuneResult tune_size(const Device& device, uint32_t n, const TuneSettings& s,
     keep_if_lowest(result, c, &start, progress);
     result.tried.insert(result.tried.end(), cands.begin(), cands.end());
   }
-  if (in.published) try_published(result, s, in, minima, progress);
+  for (const TuneInputs::Start& start : in.starts) try_published(result, s, start, minima, progress);
   basin_hop(result, n, s, std::move(minima), progress);
   result.seconds = since(t0);
   return result;

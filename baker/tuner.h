@@ -1,7 +1,7 @@
 #pragma once
 // Per-size tuning: structure-free (seeded random) starts, the paper's dynamics with the
 // charge qs searched per size (stage 1), then a double-precision descent of eq. 4 itself
-// (stage 2); a published set, if the size has one, descended as one more candidate; then
+// (stage 2); the sets of baker/starts of that size, each descended as one more candidate; then
 // basin hops from the lowest (stage 3). The lowest final energy wins. The search is
 // documented in docs/baking.md.
 #include <cstdint>
@@ -58,16 +58,17 @@ uint32_t random_starts(uint32_t n);
 struct Candidate {
   std::string start;  // "random:SEED", "womersley:meNNNNN", "hop:H", or "refined:M" above fast_above
   double qs = 0;
-  uint32_t iterations = 0;     // stage 1
-  std::string stop;            // stage 1: converged, plateau or iteration-limit
-  double dynamics_energy = 0;  // after stage 1
-  double seconds = 0;          // stage 1
-  bool descended = false;      // stage 2 ran on this candidate
-  bool fast = false;           // stage 2 ran on the near-linear sum (no stage 1); energy is its own
-  bool published = false;      // started from the published set (TuneInputs::published)
-  uint32_t builds = 0;         // with fast: structures built
-  DescentResult descent;       // stage 2 (points cleared)
-  double energy = 0;           // final: after stage 2 if it ran, else after stage 1
+  uint32_t iterations = 0;        // stage 1
+  std::string stop;               // stage 1: converged, plateau or iteration-limit
+  double dynamics_energy = 0;     // after stage 1
+  double seconds = 0;             // stage 1
+  bool descended = false;         // stage 2 ran on this candidate
+  bool fast = false;              // stage 2 ran on the near-linear sum (no stage 1); energy is its own
+  bool published = false;         // started from a set of baker/starts (TuneInputs::starts)
+  bool globally_ordered = false;  // a hop's lower minimum refused for its spectral roughness
+  uint32_t builds = 0;            // with fast: structures built
+  DescentResult descent;          // stage 2 (points cleared)
+  double energy = 0;              // final: after stage 2 if it ran, else after stage 1
 };
 
 struct HopSummary {
@@ -93,10 +94,13 @@ struct TuneInputs {
   // candidate starts from it refined, its points and start come back in one seeded shuffled
   // order, and best.energy is the approximate sum's: the caller checks it exactly.
   const Points* parent = nullptr;
-  // Optional: a published set of n points (public_starts.h), descended as one more candidate
-  // (above fast_above on the near-linear sum), its order a seeded shuffle.
-  const Points* published = nullptr;
-  std::string published_name;
+  // Optional: sets of n points from baker/starts (public_starts.h), each descended as one more
+  // candidate (above fast_above on the near-linear sum), its order a seeded shuffle.
+  struct Start {
+    std::string name;
+    const Points* points = nullptr;
+  };
+  std::vector<Start> starts;
 };
 
 // progress is called after each candidate's stage 1, after each stage 2 and after each hop.

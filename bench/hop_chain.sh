@@ -6,6 +6,7 @@
 # the bake's own hops (docs/best-known.md): other random numbers, the same method.
 # Prints one line per hop; the last "best" is the chain's result.
 # usage: bash bench/hop_chain.sh BUILD_DIR START_FILE HOPS [SIGMA] [SEED]   (default 0.3 1)
+# BEST_OUT=FILE keeps the chain's lowest minimum (its points) in FILE.
 set -euo pipefail
 build=$1 start=$2 hops=$3 sigma=${4:-0.3} seed0=${5:-1}
 w=$(mktemp -d)
@@ -20,3 +21,4 @@ for ((h = 0; h < hops; h++)); do
   if python3 -c "import sys; sys.exit(0 if $e < $best else 1)"; then best=$e; cp "$w/cand.txt" "$w/best.txt"; fi
   echo "hop $h energy $e best $best"
 done
+if [[ -n "${BEST_OUT:-}" ]]; then cp "$w/best.txt" "$BEST_OUT"; fi

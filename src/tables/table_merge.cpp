@@ -11,11 +11,12 @@ namespace {
 
 // The bake settings a table was made with ("settings" of its tuning record), or null.
 // What must agree between shards: the settings less their parts that depend on the size by
-// design (a size's published start file, its number of hops, the fast sum above 4096).
+// design (a size's start files, its number of hops, the fast sum above 4096).
 nlohmann::json settings_of(const TableSetEntry& e) {
   nlohmann::json s = e.tuning.value("settings", nlohmann::json());
   if (!s.is_object()) return s;
   s.erase("published_start");
+  s.erase("searched_start");
   s.erase("fast_descent");
   if (s.contains("basin_hops") && s["basin_hops"].is_object()) {
     s["basin_hops"].erase("steps");

@@ -1,4 +1,4 @@
-add_executable(baker_tests size_spec_test.cpp large_structure_test.cpp refined_start_test.cpp basin_hops_test.cpp
+add_executable(baker_tests size_spec_test.cpp set_command_test.cpp large_structure_test.cpp refined_start_test.cpp basin_hops_test.cpp
                            progressive_bake_test.cpp)
 target_link_libraries(baker_tests PRIVATE sbn_baker GTest::gtest_main)
 gtest_discover_tests(baker_tests TEST_PREFIX baker. PROPERTIES ENVIRONMENT "${SBN_TEST_ENV}")

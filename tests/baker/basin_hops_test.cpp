@@ -86,5 +86,22 @@ TEST_F(PublicStarts, MissingIsNoneAndDamagedIsAnError) {
   EXPECT_NE(find_public_start(dir.string(), 4)->sha256, a->sha256);
 }
 
+TEST_F(PublicStarts, SearchedMinimaAreStartsOfTheirOwnKind) {
+  EXPECT_TRUE(find_starts(dir.string(), 4).empty());
+  write("search_00004.txt", "0 0 1\n0 1 0\n1 0 0\n0 0 -1\n");
+  std::vector<PublicStart> only = find_starts(dir.string(), 4);
+  ASSERT_EQ(only.size(), 1u);
+  EXPECT_EQ(only[0].name, "search:00004");
+  EXPECT_EQ(only[0].settings_key, "searched_start");
+  EXPECT_FALSE(find_public_start(dir.string(), 4));  // not a published set
+  write("womersley_me00004.txt", "0 0 1\n0 1 0\n1 0 0\n0 0 -1\n");
+  std::vector<PublicStart> both = find_starts(dir.string(), 4);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].settings_key, "published_start");  // the published set first
+  EXPECT_EQ(both[1].settings_key, "searched_start");
+  write("search_00004.txt", "0 0 1\n0 1 0\n");
+  EXPECT_THROW(find_starts(dir.string(), 4), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace sbn

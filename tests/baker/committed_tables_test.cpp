@@ -68,10 +68,11 @@ TEST(CommittedTables, EveryTableIsStructureFree) {
     // Every table records its crystal figures, those of the stored floats.
     CrystalFigures c = crystal_figures(p.size(), delaunay_edges(sphere_delaunay(p)));
     EXPECT_EQ(e.tuning.at("crystal").at("defects").get<uint32_t>(), c.defects) << e.name;
-    if (start.rfind("refined:", 0) == 0 || start.rfind("womersley:", 0) == 0) {
-      // Above 4096 a refined smaller table, or a published set: the set stays close to its
-      // start by design, so the stored order (a seeded shuffle) is judged, recomputed here.
-      EXPECT_TRUE(e.n > 4096 || start[0] == 'w') << e.name;
+    const bool from_file = start.rfind("womersley:", 0) == 0 || start.rfind("search:", 0) == 0;
+    if (start.rfind("refined:", 0) == 0 || from_file) {
+      // Above 4096 a refined smaller table, or a set of baker/starts: the set stays close to
+      // its start by design, so the stored order (a seeded shuffle) is judged, recomputed here.
+      EXPECT_TRUE(e.n > 4096 || from_file) << e.name;
       EXPECT_LE(order_mixing(p).z, kMaxOrderZ) << e.name;
       if (p.size() >= kMinRoughnessN && p.size() <= 2048) {
         EXPECT_LE(spectral_roughness(p), kMaxSpectralRoughness) << e.name;
@@ -89,23 +90,25 @@ TEST(CommittedTables, EveryTableIsStructureFree) {
   }
 }
 
-TEST(CommittedTables, SmallTablesAreAtOrBelowThePolishedPublishedSets) {
-  // The published minimal-energy sets (baker/starts/), descended on eq. 4 to convergence, are
-  // anchors every table must meet; the sizes whose polish takes about a second or less here
-  // (every size is in docs/best-known.md, bench/best_known.sh).
+TEST(CommittedTables, SmallTablesAreAtOrBelowThePolishedStarts) {
+  // The published minimal-energy sets and the searched minima (baker/starts/), descended on
+  // eq. 4 to convergence, are anchors every table must meet; the sizes whose polish takes about
+  // two seconds or less here (every size is in docs/best-known.md, bench/best_known.sh).
   Manifest m = read_manifest(kDir + "/manifest.json");
   int checked = 0;
   for (const auto& e : m.tables) {
     if (e.n > 512 || e.progressive) continue;
-    auto published = find_public_start(default_public_starts_dir(), e.n);
-    ASSERT_TRUE(published) << e.name << ": baker/starts has no published set";
-    DescentResult r = descend_energy(published->points, TuneSettings{}.converged_descent);
-    // The table is stored as float32: rounding a minimum raised its energy by up to 1.2e-10
-    // here (N = 256), so "at" means within 1e-9.
-    EXPECT_LE(energy(points_of(e)), r.energy_after * (1 + 1e-9)) << e.name;
-    ++checked;
+    std::vector<PublicStart> starts = find_starts(default_public_starts_dir(), e.n);
+    ASSERT_TRUE(find_public_start(default_public_starts_dir(), e.n)) << e.name << ": baker/starts has no published set";
+    for (const PublicStart& start : starts) {
+      DescentResult r = descend_energy(start.points, TuneSettings{}.converged_descent);
+      // The table is stored as float32: rounding a minimum raised its energy by up to 1.2e-10
+      // here (N = 256), so "at" means within 1e-9.
+      EXPECT_LE(energy(points_of(e)), r.energy_after * (1 + 1e-9)) << e.name << " against " << start.name;
+      ++checked;
+    }
   }
-  EXPECT_EQ(checked, 5);  // 32 ... 512
+  EXPECT_GE(checked, 5);  // 32 ... 512, and the searched minima of those sizes
 }
 
 TEST(CommittedTables, LargeTablesReachTheTargetRatioExactly) {

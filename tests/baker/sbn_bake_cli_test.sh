@@ -25,6 +25,10 @@ cp "$dir/a/sbn_0032.bin" "$dir/keep.bin"
 grep -q "current, kept" "$dir/log3" && say "--force kept a size"
 cmp -s "$dir/a/sbn_0032.bin" "$dir/keep.bin" || say "--force re-bake changed the bytes"
 grep -q '"n": 24' "$dir/a/manifest.json" || say "a partial re-bake dropped N=24 from the manifest"
+# ... nor the set's regenerating command (the re-run's, which covers the partial re-bake).
+grep -qF "  \"command\": \"sbn-bake --sizes 24,32 --out $dir/a\"," "$dir/a/manifest.json" ||
+  say "a partial re-bake replaced the set's command: $(grep -m1 '"command"' "$dir/a/manifest.json")"
+grep -qF "sbn-bake --sizes 24,32 --out $dir/a" "$dir/a/sbn_tables.h" || say "sbn_tables.h lost the set's command"
 
 # A damaged table is re-baked, not kept.
 printf 'x' | dd of="$dir/a/sbn_0024.bin" bs=1 seek=100 conv=notrunc 2>/dev/null
@@ -56,6 +60,20 @@ grep -q "worst .* median" "$dir/logp" || say "--progressive did not report its p
 cmp -s "$dir/a/sbn_progressive_0064.bin" "$dir/p2/sbn_progressive_0064.bin" || say "--progressive bytes differ between bakes"
 "$bake" --progressive --sizes 64 --out "$dir/a" 2>"$dir/logq" || say "--progressive re-run failed"
 grep -q "current, kept" "$dir/logq" || say "--progressive re-run did not keep the table"
+# Its power-of-two targets come from the plain tables beside it: once they give other targets
+# than the ones it recorded (here the record is changed), it is re-baked, to the same bytes.
+cp "$dir/a/sbn_progressive_0064.bin" "$dir/prog.bin"
+python3 - "$dir/a/manifest.json" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))
+for t in m["tables"]:
+    if t.get("progressive"):
+        t["tuning"]["standalone_ratios_targeted"]["32"] *= 1.001
+json.dump(m, open(sys.argv[1], "w"), indent=2, sort_keys=True)
+PY
+"$bake" --progressive --sizes 64 --out "$dir/a" 2>"$dir/logq" || say "--progressive after a moved target failed"
+grep -q "current, kept" "$dir/logq" && say "--progressive kept a table whose targets moved"
+cmp -s "$dir/a/sbn_progressive_0064.bin" "$dir/prog.bin" || say "the re-bake of the progressive table changed its bytes"
 "$bake" --progressive --law cosine --sizes 64 --out "$dir/a" >/dev/null 2>"$dir/err"; rc=$?
 [ $rc -eq 2 ] || say "--progressive --law: exit $rc"
 
@@ -90,6 +108,21 @@ printf '0 0 1\n0 1 0\n' > "$dir/starts/womersley_me00024.txt"
 grep -q '"published_start"' "$dir/nostart/manifest.json" && say "--starts none recorded a published start"
 grep -q '"basin_hops"' "$dir/nostart/manifest.json" || say "the hops are not in the settings"
 grep -qF -- "--hops 1" "$dir/nostart/sbn_0024.h" || say "--hops is not in the regenerating command"
+# A searched minimum (search_NNNNN.txt) is one more start, recorded under its own key; the bake
+# descends it again, so a table baked beside it is at or below it. A damaged one is an error.
+mkdir -p "$dir/searched"
+"$table" dump "$dir/a/sbn_0024.bin" > "$dir/searched/search_00024.txt"
+"$bake" --sizes 24 --starts "$dir/searched" --hops 0 --out "$dir/withsearch" 2>"$dir/err" || say "searched start failed: $(tail -2 "$dir/err")"
+grep -q '"searched_start"' "$dir/withsearch/manifest.json" || say "the searched start is not in the settings"
+grep -q '"search:00024"' "$dir/withsearch/manifest.json" || say "the searched start is not a candidate"
+python3 - "$dir/a/manifest.json" "$dir/withsearch/manifest.json" <<'PY' || say "the table is above its searched start"
+import json, sys
+e = [[t["energy"] for t in json.load(open(f))["tables"] if t["n"] == 24][0] for f in sys.argv[1:]]
+sys.exit(0 if e[1] <= e[0] * (1 + 1e-9) else 1)
+PY
+printf '0 0 1\n' > "$dir/searched/search_00024.txt"
+"$bake" --sizes 24 --starts "$dir/searched" --out "$dir/bad" >/dev/null 2>"$dir/err"; rc=$?
+[ $rc -eq 2 ] && grep -q "search_00024.txt has 1 points" "$dir/err" || say "damaged searched start: exit $rc, $(cat "$dir/err")"
 # Above 4096 a table is current only with the parent it records: the committed 8192 is kept,
 # and re-baked (stopped here after 10 s: the write is transactional) once its recorded
 # parent differs from the 2048 beside it.
