@@ -114,23 +114,36 @@ nlohmann::json prefix_report(const Points& points, const std::map<uint32_t, doub
           {"checkpoints", checkpoints}};
 }
 
-nlohmann::json standalone_ratios_targeted(uint32_t n, const ProgressiveOptions& options,
-                                          const std::map<uint32_t, double>& standalone) {
+namespace {
+
+// The options with the power-of-two and full-set targets made relative to the standalone
+// tables of those sizes.
+ProgressiveOptions aimed_at(const ProgressiveOptions& options, const std::map<uint32_t, double>& standalone) {
   ProgressiveOptions o = options;
   for (const auto& [k, e] : standalone) o.targets.standalone[k] = e / conjectured_optimum(k);
+  return o;
+}
+
+nlohmann::json ratios_targeted(uint32_t n, const ProgressiveOptions& o) {
   nlohmann::json used = nlohmann::json::object();
   for (uint32_t k = 16; k <= n; k *= 2) used[std::to_string(k)] = o.targets.standalone_ratio(k);
   return used;
 }
 
+}  // namespace
+
+nlohmann::json standalone_ratios_targeted(uint32_t n, const ProgressiveOptions& options,
+                                          const std::map<uint32_t, double>& standalone) {
+  return ratios_targeted(n, aimed_at(options, standalone));
+}
+
 ProgressiveBake bake_progressive(uint32_t n, const ProgressiveOptions& options,
                                  const std::map<uint32_t, double>& standalone) {
   auto t0 = std::chrono::steady_clock::now();
-  ProgressiveOptions o = options;
-  // The power-of-two and full-set targets are relative to the standalone tables of those sizes
-  // (the plain tables in the output directory; recorded in the tuning below).
-  for (const auto& [k, e] : standalone) o.targets.standalone[k] = e / conjectured_optimum(k);
-  const nlohmann::json used = standalone_ratios_targeted(n, options, standalone);
+  // The standalone tables are the plain tables in the output directory; the targets they give
+  // are recorded in the tuning below.
+  const ProgressiveOptions o = aimed_at(options, standalone);
+  const nlohmann::json used = ratios_targeted(n, o);
   ProgressiveBuild b = build_progressive(n, o);
   ProgressiveBake out;
   for (const auto& p : b.points) out.points.push_back(glm::dvec3(glm::vec3(p)));  // as stored

@@ -196,7 +196,7 @@ struct BakeRun {
     return plain_settings_json(o.settings, n, device.name(), kVersion, starts(n));
   }
   std::string command(uint32_t n) const {
-    return "sbn-bake --sizes " + std::to_string(n) + " --out " + o.out_arg + o.setting_flags;
+    return to_string(BakeCommand{std::to_string(n), o.out_arg, o.setting_flags});
   }
   // The whole set as one transaction (write_table_set), after every size: an interrupted bake
   // keeps what it finished.

@@ -99,7 +99,8 @@ TEST(CommittedTables, SmallTablesAreAtOrBelowThePolishedStarts) {
   for (const auto& e : m.tables) {
     if (e.n > 512 || e.progressive) continue;
     std::vector<PublicStart> starts = find_starts(default_public_starts_dir(), e.n);
-    ASSERT_TRUE(find_public_start(default_public_starts_dir(), e.n)) << e.name << ": baker/starts has no published set";
+    ASSERT_TRUE(!starts.empty() && starts[0].settings_key == "published_start")
+        << e.name << ": baker/starts has no published set";
     for (const PublicStart& start : starts) {
       DescentResult r = descend_energy(start.points, TuneSettings{}.converged_descent);
       // The table is stored as float32: rounding a minimum raised its energy by up to 1.2e-10
